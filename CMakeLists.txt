@@ -1,0 +1,64 @@
+cmake_minimum_required(VERSION 3.20)
+project(graspsim VERSION 0.1.0 DESCRIPTION "Simultaneous grasp and motion planning testbed" LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(GRASPSIM_BUILD_TESTS "Build the test suite" ON)
+option(GRASPSIM_BUILD_BENCH "Build the Google Benchmark programs" ON)
+set(GRASPSIM_SANITIZE "" CACHE STRING
+    "Sanitizers: ON (= address,undefined), or a list such as address,undefined or thread; empty for none")
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+if(GRASPSIM_SANITIZE)
+  if(GRASPSIM_SANITIZE STREQUAL "ON" OR GRASPSIM_SANITIZE STREQUAL "TRUE")
+    set(_sanitizers "address,undefined")
+  else()
+    set(_sanitizers "${GRASPSIM_SANITIZE}")
+  endif()
+  message(STATUS "graspsim: sanitizers ${_sanitizers}")
+  add_compile_options(-fsanitize=${_sanitizers} -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=${_sanitizers})
+endif()
+
+include(GNUInstallDirs)
+# Shared libraries: their private dependencies (Bullet, urdfdom, assimp, qhull, yaml-cpp) stay private.
+set(CMAKE_INSTALL_RPATH "${CMAKE_INSTALL_FULL_LIBDIR}")
+
+find_package(PkgConfig REQUIRED)
+# Bullet's double-precision build project-wide: the float build misjudges finger-sized
+# distances by millimetres. The define BT_USE_DOUBLE_PRECISION comes with the target.
+pkg_check_modules(BULLET64 REQUIRED IMPORTED_TARGET bullet-float64)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(urdfdom REQUIRED)
+find_package(assimp REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(Qhull REQUIRED)
+find_package(nanoflann REQUIRED)
+find_package(CLI11 REQUIRED)
+
+add_subdirectory(planner)
+add_subdirectory(sim)
+add_subdirectory(tools)
+
+if(GRASPSIM_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+# Install and export: find_package(graspsim) gives graspsim::planner and graspsim::sim.
+include(CMakePackageConfigHelpers)
+install(EXPORT graspsimTargets NAMESPACE graspsim:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/graspsim)
+configure_package_config_file(cmake/graspsimConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/graspsimConfig.cmake
+                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/graspsim)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/graspsimConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/graspsimConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/graspsimConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/graspsim)
+install(DIRECTORY robots scenes DESTINATION ${CMAKE_INSTALL_DATADIR}/graspsim PATTERN "README.md" EXCLUDE)

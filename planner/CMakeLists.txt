@@ -1,0 +1,28 @@
+# graspsim::planner — model, kinematics, scenes, collision world, grasp analysis, planners.
+add_library(graspsim_planner SHARED
+  core/yaml_reader.cpp
+  geometry/mesh.cpp
+  geometry/shape.cpp
+  robot/robot_model.cpp
+  robot/urdf_loader.cpp
+  robot/kinematics.cpp
+  robot/robot.cpp
+  scene/scene.cpp
+  collision/collision_world.cpp
+)
+add_library(graspsim::planner ALIAS graspsim_planner)
+set_target_properties(graspsim_planner PROPERTIES EXPORT_NAME planner OUTPUT_NAME graspsim_planner
+                      VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+target_include_directories(graspsim_planner PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/graspsim>)
+target_link_libraries(graspsim_planner
+  PUBLIC Eigen3::Eigen
+  PRIVATE PkgConfig::BULLET64 urdfdom::urdfdom_model assimp::assimp yaml-cpp Qhull::qhull_r nanoflann::nanoflann)
+# yaml-cpp appears in one public header (core/yaml_reader.h), which is internal: not installed.
+target_link_libraries(graspsim_planner PUBLIC $<BUILD_INTERFACE:yaml-cpp>)
+
+install(TARGETS graspsim_planner EXPORT graspsimTargets
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/graspsim
+        FILES_MATCHING PATTERN "*.h" PATTERN "yaml_reader.h" EXCLUDE)

@@ -1,0 +1,436 @@
+#include "collision/collision_world.h"
+
+#include <btBulletCollisionCommon.h>
+#include <BulletCollision/CollisionShapes/btTriangleShape.h>
+#include <BulletCollision/NarrowPhaseCollision/btGjkEpa2.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/error.h"
+
+namespace graspsim {
+
+namespace {
+
+btTransform toBt(const Eigen::Isometry3d& X) {
+  const Eigen::Matrix3d& R = X.linear();
+  const Eigen::Vector3d& t = X.translation();
+  return btTransform(btMatrix3x3(R(0, 0), R(0, 1), R(0, 2), R(1, 0), R(1, 1), R(1, 2), R(2, 0), R(2, 1), R(2, 2)),
+                     btVector3(t.x(), t.y(), t.z()));
+}
+
+Eigen::Vector3d toEigen(const btVector3& v) { return {v.x(), v.y(), v.z()}; }
+
+bool aabbOverlap(const btVector3& amin, const btVector3& amax, const btVector3& bmin, const btVector3& bmax, double pad) {
+  return amin.x() <= bmax.x() + pad && bmin.x() <= amax.x() + pad && amin.y() <= bmax.y() + pad &&
+         bmin.y() <= amax.y() + pad && amin.z() <= bmax.z() + pad && bmin.z() <= amax.z() + pad;
+}
+
+/// One convex piece of a link or a body, with its pose in the parent frame.
+struct ConvexPart {
+  std::unique_ptr<btConvexShape> shape;
+  Eigen::Isometry3d X_PS = Eigen::Isometry3d::Identity();
+  double inflate = 0.0;  // sphere radius: GJK runs without margins, so the radius is added back here
+  btTransform X_WS;
+  btVector3 aabb_min, aabb_max;
+
+  void place(const btTransform& X_WS_new) {
+    X_WS = X_WS_new;
+    shape->getAabb(X_WS, aabb_min, aabb_max);
+  }
+};
+
+std::unique_ptr<btConvexShape> makeConvex(const Shape& s, double& inflate) {
+  inflate = 0.0;
+  std::unique_ptr<btConvexShape> out;
+  switch (s.type) {
+    case Shape::Type::Box: out = std::make_unique<btBoxShape>(btVector3(s.size.x() / 2, s.size.y() / 2, s.size.z() / 2)); break;
+    case Shape::Type::Cylinder: out = std::make_unique<btCylinderShapeZ>(btVector3(s.radius, s.radius, s.length / 2)); break;
+    case Shape::Type::Sphere:
+      inflate = s.radius;
+      return std::make_unique<btSphereShape>(s.radius);
+    case Shape::Type::Mesh: {
+      auto hull = std::make_unique<btConvexHullShape>();
+      for (const auto& v : s.mesh->vertices) hull->addPoint(btVector3(v.x(), v.y(), v.z()), false);
+      hull->recalcLocalAabb();
+      out = std::move(hull);
+      break;
+    }
+  }
+  out->setMargin(0.0);  // keeps the outer dimensions of boxes and cylinders (see header)
+  return out;
+}
+
+/// An exact triangle mesh (the object, or a concave environment body).
+struct ConcaveMesh {
+  std::string name;
+  std::shared_ptr<const TriangleMesh> mesh;  // vertices in the mesh frame
+  std::vector<int> indices;
+  std::vector<btScalar> vertices;
+  std::unique_ptr<btTriangleIndexVertexArray> array;
+  std::unique_ptr<btBvhTriangleMeshShape> bvh;
+  Eigen::Isometry3d X_WM = Eigen::Isometry3d::Identity();
+  btTransform X_WM_bt, X_MW_bt;
+  btVector3 aabb_min, aabb_max;
+
+  ConcaveMesh(std::string n, std::shared_ptr<const TriangleMesh> m, const Eigen::Isometry3d& X) : name(std::move(n)), mesh(std::move(m)), X_WM(X) {
+    for (const auto& v : mesh->vertices) {
+      vertices.push_back(v.x());
+      vertices.push_back(v.y());
+      vertices.push_back(v.z());
+    }
+    for (const auto& f : mesh->triangles) {
+      indices.push_back(f[0]);
+      indices.push_back(f[1]);
+      indices.push_back(f[2]);
+    }
+    array = std::make_unique<btTriangleIndexVertexArray>(static_cast<int>(mesh->triangles.size()), indices.data(),
+                                                         3 * static_cast<int>(sizeof(int)), static_cast<int>(mesh->vertices.size()),
+                                                         vertices.data(), 3 * static_cast<int>(sizeof(btScalar)));
+    bvh = std::make_unique<btBvhTriangleMeshShape>(array.get(), true);
+    bvh->setMargin(0.0);
+    X_WM_bt = toBt(X_WM);
+    X_MW_bt = X_WM_bt.inverse();
+    bvh->getAabb(X_WM_bt, aabb_min, aabb_max);
+  }
+};
+
+/// Visits the triangles of a mesh near a convex part and keeps the closest (or the first hit).
+class TriangleQuery : public btTriangleCallback {
+ public:
+  TriangleQuery(const ConvexPart& part, const btTransform& X_MS, double clearance, bool first_hit_only)
+      : part_(part), X_MS_(X_MS), clearance_(clearance), first_hit_only_(first_hit_only) {}
+
+  void processTriangle(btVector3* tri, int, int triangle_index) override {
+    if (first_hit_only_ && hit) return;
+    btTriangleShape shape(tri[0], tri[1], tri[2]);
+    shape.setMargin(0.0);
+    btGjkEpaSolver2::sResults r;
+    double d;
+    btVector3 on_tri, on_part;
+    if (btGjkEpaSolver2::Distance(part_.shape.get(), X_MS_, &shape, identity_, btVector3(1, 0, 0), r)) {
+      d = r.distance - part_.inflate;
+      on_part = r.witnesses[0] - r.normal * part_.inflate;
+      on_tri = r.witnesses[1];
+    } else {
+      // Touching or penetrating: the depth is only needed for proximity queries.
+      if (first_hit_only_) {
+        hit = true;
+        return;
+      }
+      btGjkEpaSolver2::sResults p;
+      if (btGjkEpaSolver2::Penetration(part_.shape.get(), X_MS_, &shape, identity_, btVector3(1, 0, 0), p, false)) {
+        d = -std::abs(p.distance) - part_.inflate;
+        on_part = p.witnesses[0];
+        on_tri = p.witnesses[1];
+      } else {
+        d = -part_.inflate;
+        on_part = on_tri = tri[0];
+      }
+    }
+    if (d < clearance_) hit = true;
+    if (d < best_distance) {
+      best_distance = d;
+      best_triangle = triangle_index;
+      best_on_part = on_part;
+      best_on_tri = on_tri;
+    }
+  }
+
+  bool hit = false;
+  double best_distance = INFINITY;
+  int best_triangle = -1;
+  btVector3 best_on_part, best_on_tri;  // mesh frame
+
+ private:
+  const ConvexPart& part_;
+  btTransform X_MS_;
+  btTransform identity_ = btTransform::getIdentity();
+  double clearance_;
+  bool first_hit_only_;
+};
+
+}  // namespace
+
+struct CollisionWorld::Impl {
+  struct LinkGeometry {
+    std::vector<ConvexPart> parts;
+    btVector3 aabb_min, aabb_max;
+    bool has_geometry() const { return !parts.empty(); }
+  };
+  struct Obstacle {
+    std::string name;
+    std::vector<ConvexPart> parts;        // convex body (parts placed in world)
+    std::unique_ptr<ConcaveMesh> concave; // or an exact mesh
+    btVector3 aabb_min, aabb_max;
+  };
+  std::vector<LinkGeometry> links;
+  std::vector<int> geometric_links;
+  std::vector<Obstacle> obstacles;
+  std::unique_ptr<ConcaveMesh> object;
+  std::vector<std::pair<int, int>> self_pairs;  // link pairs checked for self-collision
+  double clearance = 0.0;
+
+  static bool convexVsConvex(const ConvexPart& a, const ConvexPart& b, double clearance) {
+    if (!aabbOverlap(a.aabb_min, a.aabb_max, b.aabb_min, b.aabb_max, clearance)) return false;
+    btGjkEpaSolver2::sResults r;
+    if (!btGjkEpaSolver2::Distance(a.shape.get(), a.X_WS, b.shape.get(), b.X_WS, btVector3(1, 0, 0), r)) return true;
+    return r.distance - a.inflate - b.inflate < clearance;
+  }
+
+  static bool convexVsMesh(const ConvexPart& a, const ConcaveMesh& m, double clearance) {
+    if (!aabbOverlap(a.aabb_min, a.aabb_max, m.aabb_min, m.aabb_max, clearance)) return false;
+    const btTransform X_MS = m.X_MW_bt * a.X_WS;
+    btVector3 lo, hi;
+    a.shape->getAabb(X_MS, lo, hi);
+    const btVector3 pad(clearance, clearance, clearance);
+    TriangleQuery q(a, X_MS, clearance, true);
+    m.bvh->processAllTriangles(&q, lo - pad, hi + pad);
+    return q.hit;
+  }
+
+  bool linkVsObstacle(const LinkGeometry& lg, const Obstacle& o) const {
+    if (!aabbOverlap(lg.aabb_min, lg.aabb_max, o.aabb_min, o.aabb_max, clearance)) return false;
+    for (const auto& p : lg.parts) {
+      if (o.concave) {
+        if (convexVsMesh(p, *o.concave, clearance)) return true;
+      } else {
+        for (const auto& q : o.parts)
+          if (convexVsConvex(p, q, clearance)) return true;
+      }
+    }
+    return false;
+  }
+
+  bool linkVsObject(const LinkGeometry& lg) const {
+    if (!object || !aabbOverlap(lg.aabb_min, lg.aabb_max, object->aabb_min, object->aabb_max, clearance)) return false;
+    for (const auto& p : lg.parts)
+      if (convexVsMesh(p, *object, clearance)) return true;
+    return false;
+  }
+
+  bool linkVsLink(const LinkGeometry& a, const LinkGeometry& b) const {
+    if (!aabbOverlap(a.aabb_min, a.aabb_max, b.aabb_min, b.aabb_max, clearance)) return false;
+    for (const auto& p : a.parts)
+      for (const auto& q : b.parts)
+        if (convexVsConvex(p, q, clearance)) return true;
+    return false;
+  }
+
+  /// Closest point of one link to the object, searching triangles within `radius`.
+  LinkObjectProximity proximity(int link, double radius) const {
+    LinkObjectProximity best;
+    best.link = link;
+    const LinkGeometry& lg = links[link];
+    if (!object || !lg.has_geometry()) return best;
+    for (const auto& p : lg.parts) {
+      const btTransform X_MS = object->X_MW_bt * p.X_WS;
+      btVector3 lo, hi;
+      p.shape->getAabb(X_MS, lo, hi);
+      const btVector3 pad(radius, radius, radius);
+      TriangleQuery q(p, X_MS, -INFINITY, false);
+      object->bvh->processAllTriangles(&q, lo - pad, hi + pad);
+      if (q.best_triangle >= 0 && q.best_distance < best.distance) {
+        best.distance = q.best_distance;
+        best.p_link_W = object->X_WM * toEigen(q.best_on_part);
+        best.p_object_W = object->X_WM * toEigen(q.best_on_tri);
+        best.n_object_W = object->X_WM.linear() * object->mesh->faceNormal(q.best_triangle);
+      }
+    }
+    return best;
+  }
+};
+
+std::string CollisionReport::describe() const {
+  switch (kind) {
+    case CollisionKind::None: return "free";
+    case CollisionKind::NotFinite: return "joint " + first + " is not a finite number";
+    case CollisionKind::JointLimit: return "joint " + first + " outside its limits";
+    case CollisionKind::Environment: return "link " + first + " collides with environment body " + second;
+    case CollisionKind::Object: return "link " + first + " collides with the object " + second;
+    case CollisionKind::Self: return "self-collision " + first + " - " + second;
+  }
+  return "?";
+}
+
+CollisionWorld::CollisionWorld(std::shared_ptr<const Scene> scene, CollisionOptions options)
+    : scene_(std::move(scene)), options_(options), impl_(std::make_unique<Impl>()) {
+  const Robot& robot = *scene_->robot;
+  const RobotModel& m = robot.model;
+  impl_->clearance = options_.clearance;
+
+  // Robot links: convex parts in the link frame.
+  impl_->links.resize(m.links.size());
+  for (std::size_t l = 0; l < m.links.size(); ++l) {
+    for (const auto& ps : m.links[l].collision) {
+      ConvexPart part;
+      part.shape = makeConvex(ps.shape, part.inflate);
+      part.X_PS = ps.pose;
+      impl_->links[l].parts.push_back(std::move(part));
+    }
+    if (!m.links[l].collision.empty()) impl_->geometric_links.push_back(static_cast<int>(l));
+  }
+
+  // Environment: primitives and convex meshes as convex parts, other meshes exact.
+  for (const auto& b : scene_->environment) {
+    Impl::Obstacle o;
+    o.name = b.name;
+    if (b.shape.type == Shape::Type::Mesh && !b.shape.convex) {
+      o.concave = std::make_unique<ConcaveMesh>(b.name, b.shape.mesh, b.X_WB);
+      o.aabb_min = o.concave->aabb_min;
+      o.aabb_max = o.concave->aabb_max;
+    } else {
+      ConvexPart part;
+      part.shape = makeConvex(b.shape, part.inflate);
+      part.X_PS = b.X_WB;
+      part.place(toBt(b.X_WB));
+      o.aabb_min = part.aabb_min;
+      o.aabb_max = part.aabb_max;
+      o.parts.push_back(std::move(part));
+    }
+    impl_->obstacles.push_back(std::move(o));
+  }
+  impl_->object = std::make_unique<ConcaveMesh>(scene_->object.name, scene_->object.mesh, scene_->object.X_WO);
+
+  // Self-collision candidates: every pair of links with geometry that is not allowed.
+  const auto& gl = impl_->geometric_links;
+  for (std::size_t i = 0; i < gl.size(); ++i)
+    for (std::size_t k = i + 1; k < gl.size(); ++k)
+      if (!robot.isAllowedPair(gl[i], gl[k])) impl_->self_pairs.emplace_back(gl[i], gl[k]);
+
+  state_.q = scene_->q_start;
+  updatePoses();
+}
+
+CollisionWorld::~CollisionWorld() = default;
+
+void CollisionWorld::updatePoses() {
+  updateKinematics(model(), scene_->X_WR, state_);
+  for (int l : impl_->geometric_links) {
+    auto& lg = impl_->links[l];
+    bool first = true;
+    for (auto& p : lg.parts) {
+      p.place(toBt(state_.X_WL[l] * p.X_PS));
+      if (first) {
+        lg.aabb_min = p.aabb_min;
+        lg.aabb_max = p.aabb_max;
+        first = false;
+      } else {
+        lg.aabb_min.setMin(p.aabb_min);
+        lg.aabb_max.setMax(p.aabb_max);
+      }
+    }
+  }
+}
+
+void CollisionWorld::setConfiguration(const Eigen::VectorXd& q_full) {
+  if (q_full.size() != model().nq()) throw Error("configuration", "expected " + std::to_string(model().nq()) + " values");
+  state_.q = q_full;
+  updatePoses();
+}
+
+CollisionReport CollisionWorld::check(const Eigen::VectorXd& q_full, const CheckFilter& filter) {
+  CollisionReport rep;
+  const RobotModel& m = model();
+  ++check_count_;
+  for (int i = 0; i < m.nq(); ++i) {
+    const Joint& j = m.joints[m.q_joints[i]];
+    if (!std::isfinite(q_full[i])) return {false, CollisionKind::NotFinite, j.name, ""};
+    if (q_full[i] < j.lower || q_full[i] > j.upper) return {false, CollisionKind::JointLimit, j.name, ""};
+  }
+  setConfiguration(q_full);
+  Impl& im = *impl_;
+  if (filter.environment) {
+    for (int l : im.geometric_links)
+      for (const auto& o : im.obstacles)
+        if (im.linkVsObstacle(im.links[l], o)) return {false, CollisionKind::Environment, m.links[l].name, o.name};
+  }
+  if (filter.object) {
+    for (int l : im.geometric_links) {
+      if (std::find(filter.links_ignoring_object.begin(), filter.links_ignoring_object.end(), l) != filter.links_ignoring_object.end())
+        continue;
+      if (im.linkVsObject(im.links[l])) return {false, CollisionKind::Object, m.links[l].name, scene_->object.name};
+    }
+  }
+  if (filter.self) {
+    for (const auto& [a, b] : im.self_pairs)
+      if (im.linkVsLink(im.links[a], im.links[b])) return {false, CollisionKind::Self, m.links[a].name, m.links[b].name};
+  }
+  return rep;
+}
+
+bool CollisionWorld::isValid(const JointGroup& group, const Eigen::VectorXd& q_group) {
+  Eigen::VectorXd q = state_.q;
+  group.scatter(q_group, q);
+  return check(q).valid;
+}
+
+bool CollisionWorld::isEdgeValid(const JointGroup& group, const Eigen::VectorXd& q0, const Eigen::VectorXd& q1,
+                                 double resolution) {
+  const double span = (q1 - q0).cwiseAbs().maxCoeff();
+  const int n = std::max(1, static_cast<int>(std::ceil(span / resolution)));
+  // Bisection order: the end point first, then midpoints of ever finer levels (each point once).
+  if (!isValid(group, q1)) return false;
+  std::vector<std::pair<int, int>> intervals{{0, n}};
+  while (!intervals.empty()) {
+    std::vector<std::pair<int, int>> next;
+    for (const auto& [a, b] : intervals) {
+      if (b - a < 2) continue;
+      const int mid = (a + b) / 2;
+      if (!isValid(group, q0 + (q1 - q0) * (static_cast<double>(mid) / n))) return false;
+      next.emplace_back(a, mid);
+      next.emplace_back(mid, b);
+    }
+    intervals.swap(next);
+  }
+  return true;
+}
+
+bool CollisionWorld::linkHitsEnvironment(int link) {
+  const auto& lg = impl_->links[link];
+  if (!lg.has_geometry()) return false;
+  for (const auto& o : impl_->obstacles)
+    if (impl_->linkVsObstacle(lg, o)) return true;
+  return false;
+}
+
+bool CollisionWorld::linkHitsObject(int link) {
+  const auto& lg = impl_->links[link];
+  return lg.has_geometry() && impl_->linkVsObject(lg);
+}
+
+bool CollisionWorld::linksCollide(int a, int b) {
+  const auto &la = impl_->links[a], &lb = impl_->links[b];
+  return la.has_geometry() && lb.has_geometry() && impl_->linkVsLink(la, lb);
+}
+
+LinkObjectProximity CollisionWorld::closestToObject(const std::vector<int>& links) {
+  LinkObjectProximity best;
+  const Eigen::Vector3d extent = toEigen(impl_->object->aabb_max - impl_->object->aabb_min);
+  for (int l : links) {
+    if (!impl_->links[l].has_geometry()) continue;
+    // Grow the search radius until a triangle is in range (most queries stop at the first).
+    for (double radius = 0.02;; radius *= 4.0) {
+      LinkObjectProximity p = impl_->proximity(l, radius);
+      if (p.distance <= radius) {
+        if (p.distance < best.distance) best = p;
+        break;
+      }
+      if (radius > 4.0 * extent.norm() + 1e3) break;  // nothing within any sensible range
+    }
+  }
+  return best;
+}
+
+std::vector<LinkObjectProximity> CollisionWorld::objectProximities(const std::vector<int>& links, double threshold) {
+  std::vector<LinkObjectProximity> out;
+  for (int l : links) {
+    if (!impl_->links[l].has_geometry()) continue;
+    LinkObjectProximity p = impl_->proximity(l, threshold);
+    if (p.link >= 0 && p.distance <= threshold) out.push_back(p);
+  }
+  return out;
+}
+
+}  // namespace graspsim

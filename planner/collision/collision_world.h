@@ -1,0 +1,112 @@
+#pragma once
+// CollisionWorld: Bullet-backed collision queries on a Scene, for one thread.
+//
+// The robot's links are convex parts (boxes, cylinders, spheres, convex hulls) with margin 0,
+// environment bodies are convex parts or exact triangle meshes, and the target object is an
+// exact triangle mesh. Queries run Bullet's GJK (btGjkEpaSolver2) on the pairs whose world
+// AABBs overlap, and stop at the first collision. Margins: every hull, box and cylinder gets
+// margin 0 (Bullet's default hull margin of 0.04 m would inflate a 17 mm finger into a 97 mm one);
+// a sphere's "margin" is its radius and is subtracted explicitly. "In collision" means the
+// shapes' distance is below `CollisionOptions::clearance` (default 0: touching or penetrating).
+//
+// Bullet types stay inside the implementation; the interface speaks Eigen. Not thread-safe:
+// make one CollisionWorld per thread (they can share the Scene).
+
+#include <Eigen/Core>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "robot/kinematics.h"
+#include "scene/scene.h"
+
+namespace graspsim {
+
+struct CollisionOptions {
+  /// Shapes closer than this count as colliding (m). 0 = only contact or penetration.
+  double clearance = 0.0;
+};
+
+enum class CollisionKind { None, NotFinite, JointLimit, Environment, Object, Self };
+
+/// The outcome of a configuration check; names the first colliding pair.
+struct CollisionReport {
+  bool valid = true;
+  CollisionKind kind = CollisionKind::None;
+  std::string first, second;  ///< link / body / object / joint names
+  /// "free", "self-collision Elbow_R - Hip_Yaw", "joint Elbow_R outside its limits", ...
+  std::string describe() const;
+};
+
+/// What a configuration check considers.
+struct CheckFilter {
+  bool environment = true;
+  bool object = true;
+  bool self = true;
+  /// Links that are not checked against the object (e.g. a closed hand in validation).
+  std::vector<int> links_ignoring_object;
+};
+
+/// The closest points between a robot link and the target object.
+struct LinkObjectProximity {
+  int link = -1;
+  double distance = INFINITY;             ///< m; negative when penetrating
+  Eigen::Vector3d p_link_W = Eigen::Vector3d::Zero();    ///< on the link surface
+  Eigen::Vector3d p_object_W = Eigen::Vector3d::Zero();  ///< on the object surface
+  Eigen::Vector3d n_object_W = Eigen::Vector3d::Zero();  ///< object's outward surface normal there (unit)
+};
+
+class CollisionWorld {
+ public:
+  explicit CollisionWorld(std::shared_ptr<const Scene> scene, CollisionOptions options = {});
+  ~CollisionWorld();
+  CollisionWorld(const CollisionWorld&) = delete;
+  CollisionWorld& operator=(const CollisionWorld&) = delete;
+
+  const Scene& scene() const { return *scene_; }
+  const RobotModel& model() const { return scene_->robot->model; }
+
+  /// Sets the full configuration (joints outside a queried group keep these values) and
+  /// updates link poses. Starts as the scene's start configuration.
+  void setConfiguration(const Eigen::VectorXd& q_full);
+  const Eigen::VectorXd& configuration() const { return state_.q; }
+  /// Link poses at the current configuration.
+  const RobotState& state() const { return state_; }
+
+  /// Checks a full configuration (it becomes the current one): finite values, joint limits,
+  /// robot vs environment, robot vs object, self-collision except the allowed pairs.
+  CollisionReport check(const Eigen::VectorXd& q_full, const CheckFilter& filter = {});
+  /// check() of the current configuration with the group's joints set to q_group.
+  bool isValid(const JointGroup& group, const Eigen::VectorXd& q_group);
+  /// Checks the straight segment q0 -> q1 (group coordinates) at points spaced at most
+  /// `resolution` apart in the max-norm (rad or m), in bisection order so that collisions are
+  /// found early; q0 itself is assumed valid and not checked. Leaves the configuration at the
+  /// last point checked.
+  bool isEdgeValid(const JointGroup& group, const Eigen::VectorXd& q0, const Eigen::VectorXd& q1, double resolution);
+
+  /// Collision tests of one link at the current configuration.
+  bool linkHitsEnvironment(int link);
+  bool linkHitsObject(int link);
+  bool linksCollide(int link_a, int link_b);
+
+  /// Closest points between each of `links` and the object at the current configuration;
+  /// returns the closest one (link -1 if none of them has geometry).
+  LinkObjectProximity closestToObject(const std::vector<int>& links);
+  /// The same for every link within `threshold` of the object: one record per link, its closest point.
+  std::vector<LinkObjectProximity> objectProximities(const std::vector<int>& links, double threshold);
+
+  /// Number of configuration checks since construction (edge points included).
+  long checkCount() const { return check_count_; }
+
+  struct Impl;
+
+ private:
+  std::shared_ptr<const Scene> scene_;
+  CollisionOptions options_;
+  RobotState state_;
+  long check_count_ = 0;
+  std::unique_ptr<Impl> impl_;
+  void updatePoses();
+};
+
+}  // namespace graspsim

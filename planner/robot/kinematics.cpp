@@ -1,0 +1,73 @@
+#include "robot/kinematics.h"
+
+#include "core/error.h"
+#include "core/math.h"
+
+namespace graspsim {
+
+JointGroup makeJointGroup(const RobotModel& model, const std::string& name, const std::vector<std::string>& joint_names,
+                          const std::string& where) {
+  JointGroup g;
+  g.name = name;
+  if (joint_names.empty()) throw Error(where, "group '" + name + "' has no joints");
+  for (const auto& jn : joint_names) {
+    const int j = model.findJoint(jn);
+    if (j < 0) throw Error(where, "group '" + name + "': unknown joint '" + jn + "'");
+    if (!model.joints[j].movable()) throw Error(where, "group '" + name + "': joint '" + jn + "' is fixed");
+    for (int existing : g.joints)
+      if (existing == j) throw Error(where, "group '" + name + "': joint '" + jn + "' listed twice");
+    g.joints.push_back(j);
+    g.q_indices.push_back(model.joints[j].q_index);
+  }
+  return g;
+}
+
+void updateKinematics(const RobotModel& model, const Eigen::Isometry3d& X_WB, RobotState& state) {
+  state.X_WL.resize(model.links.size());
+  state.X_WL[0] = X_WB;
+  for (std::size_t l = 1; l < model.links.size(); ++l) {
+    const Joint& j = model.joints[model.links[l].parent_joint];
+    Eigen::Isometry3d X_PC = j.X_PJ;
+    if (j.type == JointType::Revolute || j.type == JointType::Continuous) {
+      X_PC.linear() = X_PC.linear() * rotationAbout(j.axis, state.q[j.q_index]);
+    } else if (j.type == JointType::Prismatic) {
+      X_PC.translation() += X_PC.linear() * (j.axis * state.q[j.q_index]);
+    }
+    state.X_WL[l] = state.X_WL[j.parent_link] * X_PC;
+  }
+}
+
+Eigen::Isometry3d framePose(const RobotModel& model, const RobotState& state, int frame) {
+  const Frame& f = model.frames[frame];
+  return state.X_WL[f.link] * f.X_LF;
+}
+
+Eigen::Matrix<double, 6, Eigen::Dynamic> frameJacobian(const RobotModel& model, const RobotState& state,
+                                                       const JointGroup& group, int frame) {
+  Eigen::Matrix<double, 6, Eigen::Dynamic> J = Eigen::Matrix<double, 6, Eigen::Dynamic>::Zero(6, group.size());
+  const int link = model.frames[frame].link;
+  const Eigen::Vector3d p_WF = framePose(model, state, frame).translation();
+  for (int c = 0; c < group.size(); ++c) {
+    const int ji = group.joints[c];
+    if (!model.isAncestorJoint(ji, link)) continue;
+    const Joint& j = model.joints[ji];
+    // The joint frame in world: the child link's frame before the joint motion is applied.
+    const Eigen::Isometry3d X_WJ = state.X_WL[j.parent_link] * j.X_PJ;
+    const Eigen::Vector3d a_W = X_WJ.linear() * j.axis;
+    if (j.type == JointType::Prismatic) {
+      J.block<3, 1>(0, c) = a_W;
+    } else {
+      J.block<3, 1>(0, c) = a_W.cross(p_WF - X_WJ.translation());
+      J.block<3, 1>(3, c) = a_W;
+    }
+  }
+  return J;
+}
+
+int requireFrame(const RobotModel& model, const std::string& name, const std::string& where) {
+  const int f = model.findFrame(name);
+  if (f < 0) throw Error(where, "unknown link or frame '" + name + "'");
+  return f;
+}
+
+}  // namespace graspsim

@@ -1,0 +1,193 @@
+#include "robot/robot.h"
+
+#include <algorithm>
+#include <filesystem>
+
+#include "core/error.h"
+#include "core/yaml_reader.h"
+
+namespace graspsim {
+
+std::vector<int> HandSpec::fingerQIndices() const {
+  std::vector<int> out;
+  for (const auto& f : fingers)
+    for (const auto& j : f.joints) out.push_back(j.q_index);
+  return out;
+}
+
+const HandSpec* Robot::findHand(const std::string& name) const {
+  for (const auto& h : hands)
+    if (h.name == name) return &h;
+  return nullptr;
+}
+
+const JointGroup& Robot::requireGroup(const std::string& name, const std::string& where) const {
+  const auto it = groups.find(name);
+  if (it == groups.end()) {
+    std::string known;
+    for (const auto& [n, g] : groups) known += (known.empty() ? "" : ", ") + n;
+    throw Error(where, "unknown group '" + name + "' (known: " + known + ")");
+  }
+  return it->second;
+}
+
+const HandSpec& Robot::requireHand(const std::string& name, const std::string& where) const {
+  if (const HandSpec* h = findHand(name)) return *h;
+  std::string known;
+  for (const auto& h : hands) known += (known.empty() ? "" : ", ") + h.name;
+  throw Error(where, "unknown hand '" + name + "' (known: " + known + ")");
+}
+
+std::string defaultHandsPath(const std::string& urdf_path) {
+  namespace fs = std::filesystem;
+  const fs::path p(urdf_path);
+  const fs::path candidate = p.parent_path() / (p.stem().string() + ".hands.yaml");
+  std::error_code ec;
+  return fs::exists(candidate, ec) ? candidate.string() : std::string();
+}
+
+namespace {
+
+int requireLink(const RobotModel& m, const YamlReader& field) {
+  const std::string name = field.string();
+  const int l = m.findLink(name);
+  if (l < 0) field.fail("unknown link '" + name + "'");
+  return l;
+}
+
+int requireFrameField(const RobotModel& m, const YamlReader& field) {
+  const std::string name = field.string();
+  const int f = m.findFrame(name);
+  if (f < 0) field.fail("unknown frame or link '" + name + "'");
+  return f;
+}
+
+/// Links in the subtree below (and including) link l.
+void collectSubtree(const RobotModel& m, int l, std::vector<int>& out) {
+  out.push_back(l);
+  for (int j : m.links[l].child_joints) collectSubtree(m, m.joints[j].child_link, out);
+}
+
+HandSpec readHand(Robot& robot, const std::string& name, const YamlReader& h) {
+  RobotModel& m = robot.model;
+  h.allowKeys({"groups", "base_link", "tcp", "gcp", "approach", "static_links", "fingers", "contact_links", "preshapes"});
+  HandSpec hand;
+  hand.name = name;
+  hand.groups = h["groups"].strings();
+  if (hand.groups.empty()) h["groups"].fail("needs at least one planning group");
+  for (std::size_t i = 0; i < hand.groups.size(); ++i)
+    if (!robot.groups.count(hand.groups[i])) h["groups"].at(i).fail("unknown group '" + hand.groups[i] + "'");
+  hand.base_link = requireLink(m, h["base_link"]);
+  hand.tcp_frame = requireFrameField(m, h["tcp"]);
+  hand.gcp_frame = requireFrameField(m, h["gcp"]);
+  hand.approach_G = h.has("approach") ? h["approach"].vector3() : Eigen::Vector3d::UnitZ();
+  if (hand.approach_G.norm() < 1e-9) h["approach"].fail("must be a non-zero vector");
+  hand.approach_G.normalize();
+  if (h.has("static_links"))
+    for (std::size_t i = 0; i < h["static_links"].size(); ++i) hand.static_links.push_back(requireLink(m, h["static_links"].at(i)));
+
+  const YamlReader fingers = h["fingers"];
+  if (!fingers.isSequence() || fingers.size() == 0) fingers.fail("expected a non-empty list of fingers");
+  for (std::size_t i = 0; i < fingers.size(); ++i) {
+    const YamlReader f = fingers.at(i);
+    f.allowKeys({"name", "joints"});
+    Finger finger;
+    finger.name = f["name"].string();
+    const YamlReader joints = f["joints"];
+    if (!joints.isSequence() || joints.size() == 0) joints.fail("expected a non-empty list of joints");
+    for (std::size_t k = 0; k < joints.size(); ++k) {
+      const YamlReader jf = joints.at(k);
+      jf.allowKeys({"joint", "direction", "stop_on_palm"});
+      FingerJoint fj;
+      const std::string jn = jf["joint"].string();
+      fj.joint = m.findJoint(jn);
+      if (fj.joint < 0) jf["joint"].fail("unknown joint '" + jn + "'");
+      if (!m.joints[fj.joint].movable()) jf["joint"].fail("joint '" + jn + "' is fixed");
+      fj.q_index = m.joints[fj.joint].q_index;
+      fj.direction = jf.has("direction") ? jf["direction"].number() : 1.0;
+      if (fj.direction != 1.0 && fj.direction != -1.0) jf["direction"].fail("must be 1 or -1");
+      fj.stop_on_palm = jf.has("stop_on_palm") ? jf["stop_on_palm"].boolean() : true;
+      finger.joints.push_back(fj);
+    }
+    hand.fingers.push_back(finger);
+  }
+
+  if (h.has("contact_links")) {
+    for (std::size_t i = 0; i < h["contact_links"].size(); ++i) hand.contact_links.push_back(requireLink(m, h["contact_links"].at(i)));
+  } else {
+    for (const auto& f : hand.fingers)
+      for (const auto& j : f.joints) hand.contact_links.push_back(m.joints[j.joint].child_link);
+  }
+
+  const YamlReader preshapes = h["preshapes"];
+  for (const auto& pname : preshapes.keys()) {
+    Preshape p;
+    p.name = pname;
+    const YamlReader values = preshapes[pname];
+    for (const auto& jn : values.keys()) {
+      const int j = m.findJoint(jn);
+      if (j < 0 || !m.joints[j].movable()) values[jn].fail("unknown or fixed joint '" + jn + "'");
+      const double v = values[jn].number();
+      if (v < m.joints[j].lower || v > m.joints[j].upper) values[jn].fail("value outside the joint limits");
+      p.values.emplace_back(m.joints[j].q_index, v);
+    }
+    hand.preshapes.push_back(p);
+  }
+  if (hand.preshapes.empty()) preshapes.fail("needs at least one preshape");
+
+  // All hand links: the static ones, and everything a finger joint moves.
+  for (int l : hand.static_links) hand.links.push_back(l);
+  for (const auto& f : hand.fingers)
+    for (const auto& j : f.joints) collectSubtree(m, m.joints[j.joint].child_link, hand.links);
+  std::sort(hand.links.begin(), hand.links.end());
+  hand.links.erase(std::unique(hand.links.begin(), hand.links.end()), hand.links.end());
+  return hand;
+}
+
+}  // namespace
+
+std::shared_ptr<const Robot> loadRobot(const std::string& urdf_path, const std::string& hands_path) {
+  auto robot = std::make_shared<Robot>();
+  robot->model = loadUrdf(urdf_path);
+  robot->hands_source = hands_path;
+  RobotModel& m = robot->model;
+
+  // Parent/child links never count as self-collision.
+  for (const auto& j : m.joints) robot->allowPair(j.parent_link, j.child_link);
+  if (hands_path.empty()) return robot;
+
+  const YamlReader root = YamlReader::load(hands_path);
+  root.allowKeys({"format", "robot", "groups", "frames", "hands", "allowed_collisions"});
+  if (root.has("format") && root["format"].integer() != 1) root["format"].fail("unsupported format (expected 1)");
+
+  if (root.has("groups")) {
+    const YamlReader groups = root["groups"];
+    for (const auto& gname : groups.keys()) {
+      robot->groups[gname] = makeJointGroup(m, gname, groups[gname].strings(), groups[gname].where());
+    }
+  }
+  if (root.has("frames")) {
+    const YamlReader frames = root["frames"];
+    for (const auto& fname : frames.keys()) {
+      const YamlReader f = frames[fname];
+      f.allowKeys({"parent", "xyz", "rpy", "quaternion_wxyz"});
+      const int parent = requireLink(m, f["parent"]);
+      m.addFrame(fname, parent, f.pose(), f.where());
+    }
+  }
+  if (root.has("hands")) {
+    const YamlReader hands = root["hands"];
+    for (const auto& hname : hands.keys()) robot->hands.push_back(readHand(*robot, hname, hands[hname]));
+  }
+  if (root.has("allowed_collisions")) {
+    const YamlReader pairs = root["allowed_collisions"];
+    for (std::size_t i = 0; i < pairs.size(); ++i) {
+      const YamlReader p = pairs.at(i);
+      if (!p.isSequence() || p.size() != 2) p.fail("expected a pair [link_a, link_b]");
+      robot->allowPair(requireLink(m, p.at(0)), requireLink(m, p.at(1)));
+    }
+  }
+  return robot;
+}
+
+}  // namespace graspsim

@@ -1,0 +1,80 @@
+#pragma once
+// Robot = the URDF model plus what the hand description adds (robots/README.md): planning
+// groups, named frames, hands (TCP, GCP, approach direction, fingers, preshapes) and the link
+// pairs that are never checked for self-collision. Immutable after loading; share it freely.
+
+#include <map>
+#include <memory>
+#include <set>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "robot/kinematics.h"
+#include "robot/robot_model.h"
+
+namespace graspsim {
+
+struct FingerJoint {
+  int joint = -1;            ///< joint index
+  int q_index = -1;          ///< index in the full configuration
+  double direction = 1.0;    ///< +1 closes toward the upper limit, -1 toward the lower
+  bool stop_on_palm = true;  ///< contact with a static hand link stops this joint
+};
+
+struct Finger {
+  std::string name;
+  std::vector<FingerJoint> joints;
+};
+
+struct Preshape {
+  std::string name;
+  std::vector<std::pair<int, double>> values;  ///< (q index, value)
+};
+
+struct HandSpec {
+  std::string name;                 ///< e.g. "right"
+  std::vector<std::string> groups;  ///< planning groups; groups[0] is the default
+  int base_link = -1;
+  int tcp_frame = -1;
+  int gcp_frame = -1;
+  Eigen::Vector3d approach_G = Eigen::Vector3d::UnitZ();  ///< approach direction in the GCP frame (unit)
+  std::vector<int> static_links;   ///< hand links that never move when grasping
+  std::vector<Finger> fingers;
+  std::vector<int> contact_links;  ///< finger links whose object contacts count
+  std::vector<Preshape> preshapes; ///< preshapes[0] is the default
+  std::vector<int> links;          ///< every link of the hand: the static ones and all below a finger joint
+
+  /// The q indices of all finger joints.
+  std::vector<int> fingerQIndices() const;
+};
+
+class Robot {
+ public:
+  RobotModel model;
+  std::map<std::string, JointGroup> groups;
+  std::vector<HandSpec> hands;
+  std::string hands_source;  ///< the hand description file
+
+  const HandSpec* findHand(const std::string& name) const;
+  /// Throws Error naming `where` if there is no such group / hand.
+  const JointGroup& requireGroup(const std::string& name, const std::string& where) const;
+  const HandSpec& requireHand(const std::string& name, const std::string& where) const;
+  /// True if the self-collision check skips the pair (allowed pairs and parent/child links).
+  bool isAllowedPair(int link_a, int link_b) const { return allowed_.count(ordered(link_a, link_b)) > 0; }
+  void allowPair(int a, int b) { allowed_.insert(ordered(a, b)); }
+  const std::set<std::pair<int, int>>& allowedPairs() const { return allowed_; }
+
+ private:
+  static std::pair<int, int> ordered(int a, int b) { return a < b ? std::make_pair(a, b) : std::make_pair(b, a); }
+  std::set<std::pair<int, int>> allowed_;
+};
+
+/// Loads the URDF and the hand description. Throws Error naming the file and field.
+std::shared_ptr<const Robot> loadRobot(const std::string& urdf_path, const std::string& hands_path);
+
+/// The hand description that belongs to a URDF when none is given: "<stem>.hands.yaml" next to it,
+/// or "" if there is none.
+std::string defaultHandsPath(const std::string& urdf_path);
+
+}  // namespace graspsim

@@ -1,0 +1,224 @@
+#include "scene/scene.h"
+
+#include <filesystem>
+#include <set>
+
+#include "core/error.h"
+#include "core/yaml_reader.h"
+
+namespace graspsim {
+namespace fs = std::filesystem;
+
+const JointGroup& Scene::groupForHand(const std::string& hand) const {
+  const HandSpec& h = robot->requireHand(hand, source);
+  const auto it = task.groups.find(hand);
+  return robot->requireGroup(it != task.groups.end() ? it->second : h.groups.front(), source);
+}
+
+const Camera* Scene::findCamera(const std::string& n) const {
+  for (const auto& c : cameras)
+    if (c.name == n) return &c;
+  return nullptr;
+}
+
+int Scene::findBody(const std::string& n) const {
+  for (std::size_t i = 0; i < environment.size(); ++i)
+    if (environment[i].name == n) return static_cast<int>(i);
+  return -1;
+}
+
+namespace {
+
+std::string relativeTo(const std::string& scene_file, const std::string& p) {
+  const fs::path path(p);
+  if (path.is_absolute()) return p;
+  return (fs::path(scene_file).parent_path() / path).lexically_normal().string();
+}
+
+std::shared_ptr<const TriangleMesh> readMesh(const YamlReader& field, const Eigen::Vector3d& scale, std::string& resolved) {
+  resolved = relativeTo(field.file(), field.string());
+  try {
+    return std::make_shared<const TriangleMesh>(loadMesh(resolved, scale));
+  } catch (const Error& e) {
+    field.fail(e.what());
+  }
+}
+
+Eigen::Vector3d readScale(const YamlReader& parent) {
+  if (!parent.has("scale")) return Eigen::Vector3d::Ones();
+  const YamlReader s = parent["scale"];
+  if (s.isScalar()) return Eigen::Vector3d::Constant(s.positiveNumber());
+  const Eigen::Vector3d v = s.vector3();
+  if ((v.array() <= 0.0).any()) s.fail("must be positive");
+  return v;
+}
+
+Shape readShape(const YamlReader& s) {
+  if (!s.isMap() || s.keys().empty()) s.fail("expected one of box, cylinder, sphere, mesh");
+  s.allowKeys({"box", "cylinder", "sphere", "mesh", "scale", "convex"});
+  if (s.has("box")) {
+    const Eigen::Vector3d size = s["box"].vector3();
+    if ((size.array() <= 0.0).any()) s["box"].fail("extents must be positive");
+    return Shape::box(size);
+  }
+  if (s.has("cylinder")) {
+    const YamlReader c = s["cylinder"];
+    c.allowKeys({"radius", "length"});
+    return Shape::cylinder(c["radius"].positiveNumber(), c["length"].positiveNumber());
+  }
+  if (s.has("sphere")) return Shape::sphere(s["sphere"].positiveNumber());
+  if (s.has("mesh")) {
+    Shape shape;
+    shape.type = Shape::Type::Mesh;
+    shape.mesh = readMesh(s["mesh"], readScale(s), shape.source);
+    shape.convex = s.has("convex") ? s["convex"].boolean() : false;
+    return shape;
+  }
+  s.fail("expected one of box, cylinder, sphere, mesh");
+}
+
+Camera readCamera(const std::string& name, const YamlReader& c) {
+  c.allowKeys({"position", "target", "up", "fov_deg", "width", "height"});
+  Camera cam;
+  cam.name = name;
+  cam.position = c["position"].vector3();
+  cam.target = c["target"].vector3();
+  if (c.has("up")) cam.up = c["up"].vector3();
+  if ((cam.target - cam.position).norm() < 1e-6) c["target"].fail("camera target coincides with its position");
+  if (cam.up.cross(cam.target - cam.position).norm() < 1e-9) c["up"].fail("up vector is parallel to the view direction");
+  if (c.has("fov_deg")) {
+    cam.fov_deg = c["fov_deg"].number();
+    if (cam.fov_deg <= 1.0 || cam.fov_deg >= 179.0) c["fov_deg"].fail("must lie in (1, 179) degrees");
+  }
+  if (c.has("width")) cam.width = c["width"].integer();
+  if (c.has("height")) cam.height = c["height"].integer();
+  if (cam.width < 16 || cam.height < 16 || cam.width > 8192 || cam.height > 8192) c.fail("width and height must lie in [16, 8192]");
+  return cam;
+}
+
+}  // namespace
+
+std::shared_ptr<const Scene> loadScene(const std::string& path) {
+  const YamlReader root = YamlReader::load(path);
+  root.allowKeys({"format", "name", "description", "robot", "environment", "object", "task", "cameras"});
+  if (root["format"].integer() != 1) root["format"].fail("unsupported format (expected 1)");
+  auto scene = std::make_shared<Scene>();
+  scene->source = path;
+  scene->name = root["name"].string();
+  if (root.has("description")) scene->description = root["description"].string();
+
+  // Robot, base and start configuration.
+  const YamlReader r = root["robot"];
+  r.allowKeys({"urdf", "hands", "base_pose", "start"});
+  const std::string urdf = relativeTo(path, r["urdf"].string());
+  const std::string hands = relativeTo(path, r["hands"].string());
+  scene->robot = loadRobot(urdf, hands);  // its errors name the robot files themselves
+  const RobotModel& model = scene->robot->model;
+  if (r.has("base_pose")) {
+    r["base_pose"].allowKeys({"xyz", "rpy", "quaternion_wxyz"});
+    scene->X_WR = r["base_pose"].pose();
+  }
+  scene->q_start = Eigen::VectorXd::Zero(model.nq());
+  if (r.has("start")) {
+    const YamlReader start = r["start"];
+    for (const auto& jn : start.keys()) {
+      const int j = model.findJoint(jn);
+      if (j < 0) start[jn].fail("unknown joint '" + jn + "'");
+      if (!model.joints[j].movable()) start[jn].fail("joint '" + jn + "' is fixed");
+      scene->q_start[model.joints[j].q_index] = start[jn].number();
+    }
+  }
+  for (int i = 0; i < model.nq(); ++i) {
+    const Joint& j = model.joints[model.q_joints[i]];
+    if (scene->q_start[i] < j.lower || scene->q_start[i] > j.upper) {
+      throw Error(path, "robot.start." + j.name + ": value " + std::to_string(scene->q_start[i]) +
+                            " outside the joint limits [" + std::to_string(j.lower) + ", " + std::to_string(j.upper) + "]");
+    }
+  }
+
+  // Environment bodies.
+  std::set<std::string> names;
+  if (root.has("environment")) {
+    const YamlReader env = root["environment"];
+    if (!env.isSequence()) env.fail("expected a list of bodies");
+    for (std::size_t i = 0; i < env.size(); ++i) {
+      const YamlReader b = env.at(i);
+      b.allowKeys({"name", "shape", "pose", "friction", "dynamic"});
+      Body body;
+      body.name = b["name"].string();
+      if (!names.insert(body.name).second) b["name"].fail("duplicate body name '" + body.name + "'");
+      body.shape = readShape(b["shape"]);
+      if (b.has("pose")) {
+        b["pose"].allowKeys({"xyz", "rpy", "quaternion_wxyz"});
+        body.X_WB = b["pose"].pose();
+      }
+      if (b.has("friction")) {
+        body.friction = b["friction"].number();
+        if (body.friction < 0.0) b["friction"].fail("must be >= 0");
+      }
+      if (b.has("dynamic")) {
+        b["dynamic"].allowKeys({"mass"});
+        body.dynamic = true;
+        body.mass = b["dynamic"]["mass"].positiveNumber();
+      }
+      scene->environment.push_back(std::move(body));
+    }
+  }
+
+  // Target object.
+  const YamlReader o = root["object"];
+  o.allowKeys({"name", "mesh", "sim_mesh", "scale", "pose", "mass", "friction", "com"});
+  TargetObject& obj = scene->object;
+  obj.name = o["name"].string();
+  if (!names.insert(obj.name).second) o["name"].fail("the object's name is also a body's name");
+  const Eigen::Vector3d scale = readScale(o);
+  obj.mesh = readMesh(o["mesh"], scale, obj.mesh_path);
+  if (o.has("sim_mesh")) {
+    obj.sim_mesh = readMesh(o["sim_mesh"], scale, obj.sim_mesh_path);
+  } else {
+    obj.sim_mesh = obj.mesh;
+    obj.sim_mesh_path = obj.mesh_path;
+  }
+  if (o.has("pose")) {
+    o["pose"].allowKeys({"xyz", "rpy", "quaternion_wxyz"});
+    obj.X_WO = o["pose"].pose();
+  }
+  obj.mass = o["mass"].positiveNumber();
+  obj.friction = o["friction"].number();
+  if (obj.friction < 0.0) o["friction"].fail("must be >= 0");
+  obj.com_O = o.has("com") ? o["com"].vector3() : obj.sim_mesh->solidCentroid();
+
+  // Task.
+  const YamlReader t = root["task"];
+  t.allowKeys({"hands", "groups", "lift_height", "support"});
+  scene->task.hands = t["hands"].strings();
+  if (scene->task.hands.empty() || scene->task.hands.size() > 2) t["hands"].fail("expected one or two hands");
+  for (std::size_t i = 0; i < scene->task.hands.size(); ++i) {
+    if (!scene->robot->findHand(scene->task.hands[i]))
+      t["hands"].at(i).fail("the robot has no hand '" + scene->task.hands[i] + "'");
+  }
+  if (t.has("groups")) {
+    const YamlReader g = t["groups"];
+    for (const auto& hand : g.keys()) {
+      const std::string group = g[hand].string();
+      if (!scene->robot->findHand(hand)) g[hand].fail("unknown hand '" + hand + "'");
+      if (!scene->robot->groups.count(group)) g[hand].fail("unknown group '" + group + "'");
+      scene->task.groups[hand] = group;
+    }
+  }
+  scene->task.lift_height = t["lift_height"].number();
+  if (scene->task.lift_height < 0.0) t["lift_height"].fail("must be >= 0");
+  if (t.has("support")) {
+    scene->task.support = t["support"].string();
+    if (scene->findBody(scene->task.support) < 0) t["support"].fail("no body named '" + scene->task.support + "'");
+  }
+
+  // Cameras.
+  if (root.has("cameras")) {
+    const YamlReader cams = root["cameras"];
+    for (const auto& cname : cams.keys()) scene->cameras.push_back(readCamera(cname, cams[cname]));
+  }
+  return scene;
+}
+
+}  // namespace graspsim

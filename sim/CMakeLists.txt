@@ -1,0 +1,15 @@
+# graspsim::sim — replaying plans in Bullet dynamics, controllers, rendering.
+add_library(graspsim_sim SHARED
+  control/retime.cpp
+)
+add_library(graspsim::sim ALIAS graspsim_sim)
+set_target_properties(graspsim_sim PROPERTIES EXPORT_NAME sim OUTPUT_NAME graspsim_sim
+                      VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+target_include_directories(graspsim_sim PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/graspsim/sim>)
+target_link_libraries(graspsim_sim PUBLIC graspsim_planner Eigen3::Eigen PRIVATE PkgConfig::BULLET64)
+
+install(TARGETS graspsim_sim EXPORT graspsimTargets
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/graspsim/sim FILES_MATCHING PATTERN "*.h")

@@ -1,0 +1,161 @@
+// The collision world on a small inline scene with known distances, and on ARMAR-III in the
+// drawer scene: configuration checks name the first colliding pair, edges are checked at
+// their resolution, and the object contact query returns the object surface point and the
+// object's outward normal.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "collision/collision_world.h"
+#include "geometry/shape.h"
+#include "scene/scene.h"
+#include "test_util.h"
+
+namespace graspsim {
+namespace {
+
+using test::scratchDir;
+using test::sourcePath;
+using test::writeFile;
+
+// A one-joint "arm": a 0.5 m bar along the link's +x, on a yaw joint at the origin, plus a
+// second bar on a fixed offset that can be made to overlap the base when allowed or not.
+void writeBarFiles(const std::filesystem::path& dir, bool allow_stub) {
+  writeFile(dir, "bar.urdf", R"(<robot name="bar">
+  <link name="base"><collision><origin xyz="0 0 -0.1"/><geometry><box size="0.1 0.1 0.1"/></geometry></collision></link>
+  <joint name="yaw" type="revolute"><parent link="base"/><child link="arm"/><axis xyz="0 0 1"/>
+    <limit lower="-3.2" upper="3.2" effort="1" velocity="1"/></joint>
+  <link name="arm"><inertial><mass value="1"/><inertia ixx="1" iyy="1" izz="1" ixy="0" ixz="0" iyz="0"/></inertial>
+    <collision><origin xyz="0.25 0 0"/><geometry><box size="0.5 0.05 0.05"/></geometry></collision></link>
+  <joint name="tilt" type="revolute"><parent link="arm"/><child link="stub"/><origin xyz="0.1 0 0"/><axis xyz="0 1 0"/>
+    <limit lower="-3.2" upper="3.2" effort="1" velocity="1"/></joint>
+  <link name="stub"><inertial><mass value="1"/><inertia ixx="1" iyy="1" izz="1" ixy="0" ixz="0" iyz="0"/></inertial>
+    <collision><origin xyz="0 0 0.15"/><geometry><sphere radius="0.03"/></geometry></collision></link>
+</robot>)");
+  writeFile(dir, "bar.hands.yaml", std::string("groups: {yaw: [yaw], both: [yaw, tilt]}\n") +
+                                       (allow_stub ? "allowed_collisions: [[stub, base]]\n" : ""));
+  saveObj(Shape::cylinder(0.05, 0.2).toMesh(64), (dir / "cyl.obj").string());
+}
+
+// The bar robot has no hands, which a scene file requires: assemble the Scene directly.
+std::shared_ptr<Scene> loadBarScene(bool allow_stub) {
+  const auto dir = scratchDir();
+  writeBarFiles(dir, allow_stub);
+  auto scene = std::make_shared<Scene>();
+  scene->source = (dir / "s.yaml").string();
+  scene->robot = loadRobot((dir / "bar.urdf").string(), (dir / "bar.hands.yaml").string());
+  scene->q_start = Eigen::VectorXd::Zero(2);
+  Body wall{"wall", Shape::box({0.1, 0.1, 0.3}), Eigen::Isometry3d(Eigen::Translation3d(-0.45, 0, 0)), 0.5, false, 0};
+  Body ball{"ball", Shape::sphere(0.05), Eigen::Isometry3d(Eigen::Translation3d(0, -0.45, 0)), 0.5, false, 0};
+  scene->environment = {wall, ball};
+  scene->object.name = "can";
+  scene->object.mesh = std::make_shared<const TriangleMesh>(loadMesh((dir / "cyl.obj").string()));
+  scene->object.sim_mesh = scene->object.mesh;
+  scene->object.X_WO = Eigen::Isometry3d(Eigen::Translation3d(0, 0.6, 0));
+  return scene;
+}
+
+Eigen::VectorXd q2(double yaw, double tilt = 0.0) { return Eigen::Vector2d(yaw, tilt); }
+
+TEST(CollisionWorld, ChecksNameTheFirstCollidingPair) {
+  CollisionWorld world(loadBarScene(false));
+  EXPECT_TRUE(world.check(q2(0.0)).valid);
+  // Pointing at the wall (-x): the bar reaches x = -0.5, the wall spans [-0.5, -0.4].
+  CollisionReport r = world.check(q2(M_PI));
+  EXPECT_FALSE(r.valid);
+  EXPECT_EQ(r.kind, CollisionKind::Environment);
+  EXPECT_EQ(r.first, "arm");
+  EXPECT_EQ(r.second, "wall");
+  // Toward the sphere (-y): bar tip at y = -0.5, sphere spans [-0.5, -0.4] — the sphere's
+  // radius (its Bullet margin) must count.
+  r = world.check(q2(-M_PI / 2));
+  EXPECT_EQ(r.kind, CollisionKind::Environment);
+  EXPECT_EQ(r.second, "ball");
+  // Toward the object (+y): tip at 0.5, can surface at 0.55: free.
+  EXPECT_TRUE(world.check(q2(M_PI / 2)).valid);
+  // Out of limits and NaN.
+  EXPECT_EQ(world.check(q2(4.0)).kind, CollisionKind::JointLimit);
+  EXPECT_EQ(world.check(q2(NAN)).kind, CollisionKind::NotFinite);
+}
+
+TEST(CollisionWorld, SelfCollisionHonoursAllowedPairs) {
+  // The stub's sphere (r 0.03, 0.15 m out along the stub's z) sits at
+  // (0.1 + 0.15 sin t, 0, 0.15 cos t); at t = -pi + 0.6 that is (0.015, 0, -0.124), inside the
+  // base box (x, y in [-0.05, 0.05], z in [-0.15, -0.05]).
+  auto scene = loadBarScene(false);
+  CollisionWorld strict(scene);
+  const double t = -M_PI + 0.6;
+  const CollisionReport r = strict.check(q2(0.0, t));
+  EXPECT_FALSE(r.valid);
+  EXPECT_EQ(r.kind, CollisionKind::Self);
+  EXPECT_TRUE((r.first == "base" && r.second == "stub") || (r.first == "stub" && r.second == "base")) << r.describe();
+  CollisionWorld lenient(loadBarScene(true));
+  EXPECT_TRUE(lenient.check(q2(0.0, t)).valid);
+}
+
+TEST(CollisionWorld, EdgesAreCheckedAtTheirResolution) {
+  auto scene = loadBarScene(false);
+  CollisionWorld world(scene);
+  const JointGroup& yaw = scene->robot->requireGroup("yaw", "t");
+  Eigen::VectorXd a(1), b(1);
+  // From +x to +y sweeps through free space; from +x through -y hits the ball.
+  a << 0.0;
+  b << M_PI / 2;
+  EXPECT_TRUE(world.isEdgeValid(yaw, a, b, 0.01));
+  b << -M_PI / 2 - 0.3;
+  const long before = world.checkCount();
+  EXPECT_FALSE(world.isEdgeValid(yaw, a, b, 0.01));
+  EXPECT_GT(world.checkCount(), before);
+  // A coarse resolution can step over the thin obstacle: the answer depends on the
+  // resolution, as it should, and the checked count follows ceil(span / resolution).
+  b << M_PI / 2;
+  const long c0 = world.checkCount();
+  world.isEdgeValid(yaw, a, b, 0.1);
+  EXPECT_EQ(world.checkCount() - c0, static_cast<long>(std::ceil((M_PI / 2) / 0.1)));
+}
+
+TEST(CollisionWorld, ObjectProximityGivesSurfacePointAndOutwardNormal) {
+  auto scene = loadBarScene(false);
+  CollisionWorld world(scene);
+  world.setConfiguration(q2(M_PI / 2));
+  const int arm = scene->robot->model.findLink("arm");
+  const LinkObjectProximity p = world.closestToObject({arm});
+  ASSERT_EQ(p.link, arm);
+  // Bar tip face at y = 0.5, a vertex of the 64-gon can at (0, 0.55): 50 mm.
+  EXPECT_NEAR(p.distance, 0.05, 1e-9);
+  EXPECT_NEAR(p.p_object_W.y(), 0.55, 1e-9);
+  EXPECT_NEAR(p.p_link_W.y(), 0.5, 1e-9);
+  // The face normal next to that vertex is 2.8 deg off -y (half a segment).
+  EXPECT_GT(p.n_object_W.dot(Eigen::Vector3d(0, -1, 0)), std::cos(3.0 * M_PI / 180));
+  EXPECT_TRUE(world.objectProximities({arm}, 0.04).empty());
+  ASSERT_EQ(world.objectProximities({arm}, 0.06).size(), 1u);
+  // Closer and penetrating: the distance turns negative and the check reports the object.
+  Eigen::VectorXd q = q2(M_PI / 2);
+  CollisionOptions wide;
+  wide.clearance = 0.06;
+  CollisionWorld cautious(scene, wide);
+  EXPECT_EQ(cautious.check(q).kind, CollisionKind::Object);
+}
+
+TEST(ArmarCollision, DrawerSceneStartIsFreeAndCollisionsAreNamed) {
+  const auto scene = loadScene(sourcePath("scenes/kitchen_drawer_cup.yaml"));
+  CollisionWorld world(scene);
+  EXPECT_TRUE(world.check(scene->q_start).valid) << world.check(scene->q_start).describe();
+  const auto& m = scene->robot->model;
+  // Fingers curled far into the palm: a finger-palm collision, not an allowed pair.
+  Eigen::VectorXd q = scene->q_start;
+  for (const char* f : {"Index_R_J0", "Index_R_J1"}) q[m.joints[m.findJoint(f)].q_index] = 3.0;
+  const CollisionReport r = world.check(q);
+  EXPECT_FALSE(r.valid);
+  EXPECT_EQ(r.kind, CollisionKind::Self) << r.describe();
+  // Reaching straight down into the counter top with the hip bent forward.
+  q = scene->q_start;
+  q[m.joints[m.findJoint("Hip_Pitch")].q_index] = 0.78;
+  q[m.joints[m.findJoint("Shoulder_1_R")].q_index] = 0.0;
+  const CollisionReport down = world.check(q);
+  EXPECT_FALSE(down.valid) << "a bent torso with arms down reaches into the counter";
+}
+
+}  // namespace
+}  // namespace graspsim

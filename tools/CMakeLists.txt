@@ -1,0 +1,18 @@
+# The graspsim command-line program and the benchmarks.
+add_executable(graspsim
+  graspsim/main.cpp
+  graspsim/cli_util.cpp
+  graspsim/cmd_info.cpp
+  graspsim/cmd_kinematics.cpp
+  graspsim/cmd_check.cpp
+)
+target_compile_definitions(graspsim PRIVATE GRASPSIM_VERSION="${PROJECT_VERSION}")
+target_link_libraries(graspsim PRIVATE graspsim::planner graspsim::sim CLI11::CLI11 nlohmann_json::nlohmann_json)
+install(TARGETS graspsim EXPORT graspsimTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+if(GRASPSIM_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_executable(bench_collision bench/bench_collision.cpp)
+  target_link_libraries(bench_collision PRIVATE graspsim::planner benchmark::benchmark)
+  target_compile_definitions(bench_collision PRIVATE GRASPSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()

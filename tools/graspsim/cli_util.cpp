@@ -1,0 +1,66 @@
+#include "cli_util.h"
+
+#include <cmath>
+#include <cstdlib>
+#include <sstream>
+
+#include "core/error.h"
+#include "core/math.h"
+
+namespace graspsim::cli {
+
+std::vector<double> parseNumberList(const std::string& text, const std::string& option) {
+  std::vector<double> out;
+  std::stringstream ss(text);
+  std::string item;
+  int index = 0;
+  while (std::getline(ss, item, ',')) {
+    const std::size_t b = item.find_first_not_of(" \t"), e = item.find_last_not_of(" \t");
+    const std::string token = b == std::string::npos ? "" : item.substr(b, e - b + 1);
+    char* end = nullptr;
+    const double v = std::strtod(token.c_str(), &end);
+    if (token.empty() || end == token.c_str() || *end != '\0')
+      throw Error(option, "value " + std::to_string(index + 1) + " ('" + token + "') is not a number");
+    if (!std::isfinite(v)) throw Error(option, "value " + std::to_string(index + 1) + " is not finite");
+    out.push_back(v);
+    ++index;
+  }
+  if (!text.empty() && text.back() == ',') throw Error(option, "trailing comma");
+  if (out.empty()) throw Error(option, "expected comma-separated numbers");
+  return out;
+}
+
+nlohmann::json toJson(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+
+nlohmann::json toJson(const Eigen::VectorXd& v) {
+  nlohmann::json a = nlohmann::json::array();
+  for (Eigen::Index i = 0; i < v.size(); ++i) a.push_back(v[i]);
+  return a;
+}
+
+nlohmann::json toJson(const Eigen::MatrixXd& m) {
+  nlohmann::json rows = nlohmann::json::array();
+  for (Eigen::Index r = 0; r < m.rows(); ++r) {
+    nlohmann::json row = nlohmann::json::array();
+    for (Eigen::Index c = 0; c < m.cols(); ++c) row.push_back(m(r, c));
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+nlohmann::json poseToJson(const Eigen::Isometry3d& X) {
+  const Eigen::Vector4d q = quaternionWxyz(X.linear());
+  return {{"position", toJson(Eigen::Vector3d(X.translation()))},
+          {"quaternion_wxyz", {q[0], q[1], q[2], q[3]}},
+          {"matrix", toJson(Eigen::MatrixXd(X.matrix()))}};
+}
+
+bool looksLikeUrdf(const std::string& path) {
+  const auto dot = path.rfind('.');
+  if (dot == std::string::npos) return false;
+  std::string ext = path.substr(dot + 1);
+  for (auto& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext == "urdf" || ext == "xml";
+}
+
+}  // namespace graspsim::cli

@@ -1,0 +1,14 @@
+#pragma once
+// The graspsim subcommands. Each add*Command registers its subcommand on the root app; its
+// callback stores the process exit code in `exit_code` (0 success, 1 a negative answer such as
+// "in collision" or "no solution", 2 bad input: thrown as graspsim::Error and printed by main).
+
+#include <CLI/CLI.hpp>
+
+namespace graspsim::cli {
+
+void addInfoCommand(CLI::App& root, int& exit_code);
+void addKinematicsCommand(CLI::App& root, int& exit_code);
+void addCheckCommand(CLI::App& root, int& exit_code);
+
+}  // namespace graspsim::cli

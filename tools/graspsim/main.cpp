@@ -1,0 +1,39 @@
+// graspsim: the command-line front end. Subcommands live in cmd_*.cpp; this file only wires
+// them up and turns a graspsim::Error into one line on stderr with exit code 2.
+
+#include <CLI/CLI.hpp>
+#include <exception>
+#include <iostream>
+
+#include "commands.h"
+#include "core/error.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"graspsim: simultaneous grasp and motion planning (Grasp-RRT) with Bullet checking and rendering"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "graspsim " GRASPSIM_VERSION);
+  int exit_code = 0;
+  graspsim::cli::addInfoCommand(app, exit_code);
+  graspsim::cli::addKinematicsCommand(app, exit_code);
+  graspsim::cli::addCheckCommand(app, exit_code);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    // Usage errors: one line, exit 2.
+    std::cerr << "graspsim: " << e.what() << " (see --help)\n";
+    return 2;
+  } catch (const graspsim::Error& e) {
+    std::cerr << "graspsim: " << e.what() << '\n';
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "graspsim: internal error: " << e.what() << '\n';
+    return 3;
+  }
+  return exit_code;
+}
