@@ -9,6 +9,7 @@ add_library(graspsim_planner SHARED
   robot/robot.cpp
   scene/scene.cpp
   collision/collision_world.cpp
+  plan/plan.cpp
 )
 add_library(graspsim::planner ALIAS graspsim_planner)
 set_target_properties(graspsim_planner PROPERTIES EXPORT_NAME planner OUTPUT_NAME graspsim_planner
@@ -18,7 +19,8 @@ target_include_directories(graspsim_planner PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/graspsim>)
 target_link_libraries(graspsim_planner
   PUBLIC Eigen3::Eigen
-  PRIVATE PkgConfig::BULLET64 urdfdom::urdfdom_model assimp::assimp yaml-cpp Qhull::qhull_r nanoflann::nanoflann)
+  PRIVATE PkgConfig::BULLET64 urdfdom::urdfdom_model assimp::assimp yaml-cpp Qhull::qhull_r nanoflann::nanoflann
+          nlohmann_json::nlohmann_json)
 # yaml-cpp appears in one public header (core/yaml_reader.h), which is internal: not installed.
 target_link_libraries(graspsim_planner PUBLIC $<BUILD_INTERFACE:yaml-cpp>)
 

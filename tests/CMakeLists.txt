@@ -10,7 +10,28 @@ add_executable(unit_tests
   unit/scene_test.cpp
   unit/collision_test.cpp
   unit/retime_test.cpp
+  unit/plan_test.cpp
 )
 target_link_libraries(unit_tests PRIVATE graspsim::planner graspsim::sim GTest::gtest_main)
 target_compile_definitions(unit_tests PRIVATE GRASPSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(unit_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+
+add_executable(e2e_tests e2e/cli_test.cpp)
+target_link_libraries(e2e_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
+target_compile_definitions(e2e_tests PRIVATE GRASPSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GRASPSIM_EXE="$<TARGET_FILE:graspsim>")
+add_dependencies(e2e_tests graspsim)
+gtest_discover_tests(e2e_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} PROPERTIES LABELS e2e DISCOVERY_TIMEOUT 60)
+
+# Benchmarks cannot rot: each runs once, minimally, as a smoke test.
+if(GRASPSIM_BUILD_BENCH)
+  add_test(NAME bench_collision_smoke COMMAND bench_collision --benchmark_min_time=0.001 --benchmark_repetitions=1)
+  set_tests_properties(bench_collision_smoke PROPERTIES LABELS bench)
+endif()
+
+# find_package(graspsim) from a downstream project: install into a scratch prefix, then
+# configure, build and run a tiny consumer against it.
+add_test(NAME consumer_find_package
+         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+                 -DWORK_DIR=${PROJECT_BINARY_DIR}/consumer_test -DREPO_DIR=${PROJECT_SOURCE_DIR}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
+set_tests_properties(consumer_find_package PROPERTIES LABELS integration TIMEOUT 300)

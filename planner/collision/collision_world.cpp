@@ -27,22 +27,60 @@ bool aabbOverlap(const btVector3& amin, const btVector3& amax, const btVector3& 
          bmin.y() <= amax.y() + pad && amin.z() <= bmax.z() + pad && bmin.z() <= amax.z() + pad;
 }
 
-/// One convex piece of a link or a body, with its pose in the parent frame.
+/// One convex piece of a link or a body, with its pose in the parent frame. Besides the
+/// Bullet shape it keeps an oriented bounding box (exact for boxes), so that most pairs are
+/// settled by a separating-axis test without running GJK.
 struct ConvexPart {
   std::unique_ptr<btConvexShape> shape;
   Eigen::Isometry3d X_PS = Eigen::Isometry3d::Identity();
   double inflate = 0.0;  // sphere radius: GJK runs without margins, so the radius is added back here
+  bool is_box = false;
+  Eigen::Vector3d obb_half = Eigen::Vector3d::Zero();    // OBB half extents, shape frame
+  Eigen::Vector3d obb_centre = Eigen::Vector3d::Zero();  // OBB centre, shape frame
   btTransform X_WS;
   btVector3 aabb_min, aabb_max;
+  Eigen::Matrix3d R_WS = Eigen::Matrix3d::Identity();  // world OBB orientation
+  Eigen::Vector3d c_W = Eigen::Vector3d::Zero();       // world OBB centre
 
-  void place(const btTransform& X_WS_new) {
-    X_WS = X_WS_new;
+  void place(const Eigen::Isometry3d& X) {
+    X_WS = toBt(X);
     shape->getAabb(X_WS, aabb_min, aabb_max);
+    R_WS = X.linear();
+    c_W = X * obb_centre;
   }
 };
 
-std::unique_ptr<btConvexShape> makeConvex(const Shape& s, double& inflate) {
+/// Separating-axis test of two oriented boxes (15 axes). True if a separating axis exists with
+/// a gap larger than `pad`.
+bool obbSeparated(const ConvexPart& a, const ConvexPart& b, double pad) {
+  const Eigen::Matrix3d R = a.R_WS.transpose() * b.R_WS;
+  const Eigen::Vector3d t = a.R_WS.transpose() * (b.c_W - a.c_W);
+  Eigen::Matrix3d absR = R.cwiseAbs().array() + 1e-12;
+  const Eigen::Vector3d& ha = a.obb_half;
+  const Eigen::Vector3d& hb = b.obb_half;
+  for (int i = 0; i < 3; ++i)
+    if (std::abs(t[i]) > ha[i] + absR.row(i).dot(hb) + pad) return true;
+  for (int j = 0; j < 3; ++j)
+    if (std::abs(t.dot(R.col(j))) > absR.col(j).dot(ha) + hb[j] + pad) return true;
+  for (int i = 0; i < 3; ++i) {
+    const int i1 = (i + 1) % 3, i2 = (i + 2) % 3;
+    for (int j = 0; j < 3; ++j) {
+      const int j1 = (j + 1) % 3, j2 = (j + 2) % 3;
+      const double ra = ha[i1] * absR(i2, j) + ha[i2] * absR(i1, j);
+      const double rb = hb[j1] * absR(i, j2) + hb[j2] * absR(i, j1);
+      if (std::abs(t[i2] * R(i1, j) - t[i1] * R(i2, j)) > ra + rb + pad) return true;
+    }
+  }
+  return false;
+}
+
+std::unique_ptr<btConvexShape> makeConvex(const Shape& s, ConvexPart& part) {
+  double& inflate = part.inflate;
   inflate = 0.0;
+  const Eigen::AlignedBox3d box = s.localBounds();
+  part.obb_half = 0.5 * box.sizes();
+  part.obb_centre = box.center();
+  part.is_box = s.type == Shape::Type::Box;
   std::unique_ptr<btConvexShape> out;
   switch (s.type) {
     case Shape::Type::Box: out = std::make_unique<btBoxShape>(btVector3(s.size.x() / 2, s.size.y() / 2, s.size.z() / 2)); break;
@@ -60,6 +98,28 @@ std::unique_ptr<btConvexShape> makeConvex(const Shape& s, double& inflate) {
   }
   out->setMargin(0.0);  // keeps the outer dimensions of boxes and cylinders (see header)
   return out;
+}
+
+/// Separating-axis test of a triangle (given in the box's frame, relative to its centre) and an
+/// axis-aligned box of half extents h (Akenine-Moeller's 13 axes). True if separated by more than pad.
+bool triangleBoxSeparated(const Eigen::Vector3d v[3], const Eigen::Vector3d& h, double pad) {
+  const Eigen::Vector3d e[3] = {v[1] - v[0], v[2] - v[1], v[0] - v[2]};
+  auto separatedOn = [&](const Eigen::Vector3d& axis) {
+    const double p0 = axis.dot(v[0]), p1 = axis.dot(v[1]), p2 = axis.dot(v[2]);
+    const double r = h.x() * std::abs(axis.x()) + h.y() * std::abs(axis.y()) + h.z() * std::abs(axis.z());
+    const double len = axis.norm();
+    return std::min({p0, p1, p2}) > r + pad * len || std::max({p0, p1, p2}) < -r - pad * len;
+  };
+  for (int i = 0; i < 3; ++i) {
+    if (std::min({v[0][i], v[1][i], v[2][i]}) > h[i] + pad || std::max({v[0][i], v[1][i], v[2][i]}) < -h[i] - pad) return true;
+  }
+  if (separatedOn(e[0].cross(e[1]))) return true;
+  for (int i = 0; i < 3; ++i)
+    for (int k = 0; k < 3; ++k) {
+      const Eigen::Vector3d axis = Eigen::Vector3d::Unit(i).cross(e[k]);
+      if (axis.squaredNorm() > 1e-24 && separatedOn(axis)) return true;
+    }
+  return false;
 }
 
 /// An exact triangle mesh (the object, or a concave environment body).
@@ -100,10 +160,26 @@ struct ConcaveMesh {
 class TriangleQuery : public btTriangleCallback {
  public:
   TriangleQuery(const ConvexPart& part, const btTransform& X_MS, double clearance, bool first_hit_only)
-      : part_(part), X_MS_(X_MS), clearance_(clearance), first_hit_only_(first_hit_only) {}
+      : part_(part), X_MS_(X_MS), clearance_(clearance), first_hit_only_(first_hit_only) {
+    // The part's OBB in the mesh frame, for the cheap triangle test of boolean queries.
+    const btTransform X_SM = X_MS.inverse();
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) R_SM_(r, c) = X_SM.getBasis()[r][c];
+    t_SM_ = Eigen::Vector3d(X_SM.getOrigin().x(), X_SM.getOrigin().y(), X_SM.getOrigin().z()) - part.obb_centre;
+  }
 
   void processTriangle(btVector3* tri, int, int triangle_index) override {
     if (first_hit_only_ && hit) return;
+    if (first_hit_only_) {
+      // Triangle in the OBB frame: separated -> no contact; a box that overlaps it -> contact.
+      Eigen::Vector3d v[3];
+      for (int k = 0; k < 3; ++k) v[k] = R_SM_ * Eigen::Vector3d(tri[k].x(), tri[k].y(), tri[k].z()) + t_SM_;
+      if (triangleBoxSeparated(v, part_.obb_half, std::max(clearance_, 0.0))) return;
+      if (part_.is_box && clearance_ <= 0.0) {
+        hit = true;
+        return;
+      }
+    }
     btTriangleShape shape(tri[0], tri[1], tri[2]);
     shape.setMargin(0.0);
     btGjkEpaSolver2::sResults r;
@@ -146,6 +222,8 @@ class TriangleQuery : public btTriangleCallback {
  private:
   const ConvexPart& part_;
   btTransform X_MS_;
+  Eigen::Matrix3d R_SM_;
+  Eigen::Vector3d t_SM_;
   btTransform identity_ = btTransform::getIdentity();
   double clearance_;
   bool first_hit_only_;
@@ -174,6 +252,8 @@ struct CollisionWorld::Impl {
 
   static bool convexVsConvex(const ConvexPart& a, const ConvexPart& b, double clearance) {
     if (!aabbOverlap(a.aabb_min, a.aabb_max, b.aabb_min, b.aabb_max, clearance)) return false;
+    if (obbSeparated(a, b, clearance)) return false;
+    if (a.is_box && b.is_box && clearance <= 0.0) return true;  // the OBB test is exact for two boxes
     btGjkEpaSolver2::sResults r;
     if (!btGjkEpaSolver2::Distance(a.shape.get(), a.X_WS, b.shape.get(), b.X_WS, btVector3(1, 0, 0), r)) return true;
     return r.distance - a.inflate - b.inflate < clearance;
@@ -265,7 +345,7 @@ CollisionWorld::CollisionWorld(std::shared_ptr<const Scene> scene, CollisionOpti
   for (std::size_t l = 0; l < m.links.size(); ++l) {
     for (const auto& ps : m.links[l].collision) {
       ConvexPart part;
-      part.shape = makeConvex(ps.shape, part.inflate);
+      part.shape = makeConvex(ps.shape, part);
       part.X_PS = ps.pose;
       impl_->links[l].parts.push_back(std::move(part));
     }
@@ -282,9 +362,9 @@ CollisionWorld::CollisionWorld(std::shared_ptr<const Scene> scene, CollisionOpti
       o.aabb_max = o.concave->aabb_max;
     } else {
       ConvexPart part;
-      part.shape = makeConvex(b.shape, part.inflate);
+      part.shape = makeConvex(b.shape, part);
       part.X_PS = b.X_WB;
-      part.place(toBt(b.X_WB));
+      part.place(b.X_WB);
       o.aabb_min = part.aabb_min;
       o.aabb_max = part.aabb_max;
       o.parts.push_back(std::move(part));
@@ -311,7 +391,7 @@ void CollisionWorld::updatePoses() {
     auto& lg = impl_->links[l];
     bool first = true;
     for (auto& p : lg.parts) {
-      p.place(toBt(state_.X_WL[l] * p.X_PS));
+      p.place(state_.X_WL[l] * p.X_PS);
       if (first) {
         lg.aabb_min = p.aabb_min;
         lg.aabb_max = p.aabb_max;

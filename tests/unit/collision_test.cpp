@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 #include "collision/collision_world.h"
 #include "geometry/shape.h"
@@ -155,6 +156,49 @@ TEST(ArmarCollision, DrawerSceneStartIsFreeAndCollisionsAreNamed) {
   q[m.joints[m.findJoint("Shoulder_1_R")].q_index] = 0.0;
   const CollisionReport down = world.check(q);
   EXPECT_FALSE(down.valid) << "a bent torso with arms down reaches into the counter";
+}
+
+}  // namespace
+}  // namespace graspsim
+
+namespace graspsim {
+namespace {
+
+// The boolean queries settle most pairs with separating-axis tests (box/box, triangle/box);
+// the proximity query runs GJK/EPA on every triangle. Both must agree on contact with the
+// object wherever the distance is not within rounding of zero.
+TEST(ArmarCollision, FastObjectTestAgreesWithGjkDistance) {
+  const auto scene = loadScene(sourcePath("scenes/kitchen_drawer_cup.yaml"));
+  CollisionWorld world(scene);
+  const auto& m = scene->robot->model;
+  const JointGroup& g = scene->groupForHand("right");
+  const HandSpec& hand = scene->robot->requireHand("right", "t");
+  // Start from configurations whose hand is near the cup: sample around the start, keep those
+  // with some hand link within 5 cm of the object.
+  std::mt19937_64 rng(5);
+  int near = 0, hits = 0;
+  for (int trial = 0; trial < 20000 && near < 300; ++trial) {
+    Eigen::VectorXd q = scene->q_start;
+    for (int k = 0; k < g.size(); ++k) {
+      const Joint& j = m.joints[g.joints[k]];
+      q[g.q_indices[k]] = std::uniform_real_distribution<double>(j.lower, j.upper)(rng);
+    }
+    world.setConfiguration(q);
+    const Eigen::Vector3d p_WG = framePose(m, world.state(), hand.gcp_frame).translation();
+    if ((p_WG - scene->object.X_WO.translation()).norm() > 0.25) continue;  // hand far away
+    for (int l : hand.links) {
+      const LinkObjectProximity p = world.closestToObject({l});
+      if (p.link < 0 || p.distance > 0.05) continue;
+      ++near;
+      if (std::abs(p.distance) < 1e-6) continue;  // touching: either answer is right
+      const bool hit = world.linkHitsObject(l);
+      hits += hit;
+      EXPECT_EQ(hit, p.distance < 0) << m.links[l].name << " at distance " << p.distance;
+    }
+  }
+  EXPECT_GT(near, 20) << "the sample should bring the hand near the cup";
+  RecordProperty("near", near);
+  RecordProperty("hits", hits);
 }
 
 }  // namespace

@@ -1,0 +1,225 @@
+#include "plan/plan.h"
+
+#include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "core/error.h"
+
+namespace graspsim {
+
+using nlohmann::json;
+
+namespace {
+
+json vec(const Eigen::VectorXd& v) {
+  json a = json::array();
+  for (Eigen::Index i = 0; i < v.size(); ++i) a.push_back(v[i]);
+  return a;
+}
+
+json pathJson(const std::vector<Eigen::VectorXd>& path) {
+  json a = json::array();
+  for (const auto& q : path) a.push_back(vec(q));
+  return a;
+}
+
+json graspJson(const PlanGrasp& g) {
+  json contacts = json::array();
+  for (const auto& c : g.contacts)
+    contacts.push_back({{"p", vec(c.p)}, {"n", vec(c.n)}, {"link", c.link}});
+  return {{"hand", g.hand}, {"hand_joint_values", g.hand_joint_values}, {"contacts", contacts},
+          {"epsilon", g.epsilon}, {"quality", g.quality}, {"force_closure", g.force_closure}};
+}
+
+json armJson(const PlanArm& a) {
+  return {{"hand", a.hand}, {"group", a.group}, {"joint_names", a.joint_names}, {"path", pathJson(a.path)},
+          {"pruned_path", pathJson(a.pruned_path)}, {"grasp", graspJson(a.grasp)}};
+}
+
+/// Field access that names the field on failure.
+struct Reader {
+  const json& j;
+  std::string where, path;
+
+  Reader child(const std::string& key) const {
+    const std::string p = path.empty() ? key : path + "." + key;
+    if (!j.is_object() || !j.contains(key)) throw Error(where, p + ": missing");
+    return {j.at(key), where, p};
+  }
+  Reader at(std::size_t i) const {
+    if (!j.is_array() || i >= j.size()) throw Error(where, path + "[" + std::to_string(i) + "]: missing");
+    return {j.at(i), where, path + "[" + std::to_string(i) + "]"};
+  }
+  bool has(const std::string& key) const { return j.is_object() && j.contains(key); }
+  [[noreturn]] void fail(const std::string& what) const { throw Error(where, path + ": " + what); }
+  double number() const {
+    if (!j.is_number()) fail("expected a number");
+    const double v = j.get<double>();
+    if (!std::isfinite(v)) fail("must be finite");
+    return v;
+  }
+  std::string string() const {
+    if (!j.is_string()) fail("expected a string");
+    return j.get<std::string>();
+  }
+  bool boolean() const {
+    if (!j.is_boolean()) fail("expected true or false");
+    return j.get<bool>();
+  }
+  std::size_t size() const {
+    if (!j.is_array()) fail("expected a list");
+    return j.size();
+  }
+  Eigen::VectorXd vector() const {
+    Eigen::VectorXd v(size());
+    for (Eigen::Index i = 0; i < v.size(); ++i) v[i] = at(static_cast<std::size_t>(i)).number();
+    return v;
+  }
+  Eigen::Vector3d vector3() const {
+    const Eigen::VectorXd v = vector();
+    if (v.size() != 3) fail("expected 3 numbers");
+    return v;
+  }
+  std::vector<Eigen::VectorXd> path_(std::size_t width) const {
+    std::vector<Eigen::VectorXd> out;
+    for (std::size_t i = 0; i < size(); ++i) {
+      out.push_back(at(i).vector());
+      if (static_cast<std::size_t>(out.back().size()) != width)
+        at(i).fail("expected " + std::to_string(width) + " joint values");
+    }
+    return out;
+  }
+};
+
+PlanGrasp readGrasp(const Reader& r) {
+  PlanGrasp g;
+  g.hand = r.child("hand").string();
+  const Reader values = r.child("hand_joint_values");
+  if (!values.j.is_object()) values.fail("expected an object of joint values");
+  for (const auto& [name, v] : values.j.items()) g.hand_joint_values[name] = values.child(name).number();
+  const Reader contacts = r.child("contacts");
+  for (std::size_t i = 0; i < contacts.size(); ++i) {
+    const Reader c = contacts.at(i);
+    g.contacts.push_back({c.child("p").vector3(), c.child("n").vector3(), c.child("link").string()});
+  }
+  g.epsilon = r.child("epsilon").number();
+  g.quality = r.child("quality").number();
+  g.force_closure = r.child("force_closure").boolean();
+  return g;
+}
+
+PlanArm readArm(const Reader& r) {
+  PlanArm a;
+  a.hand = r.child("hand").string();
+  if (r.has("group")) a.group = r.child("group").string();
+  const Reader names = r.child("joint_names");
+  for (std::size_t i = 0; i < names.size(); ++i) a.joint_names.push_back(names.at(i).string());
+  a.path = r.child("path").path_(a.joint_names.size());
+  a.pruned_path = r.child("pruned_path").path_(a.joint_names.size());
+  a.grasp = readGrasp(r.child("grasp"));
+  return a;
+}
+
+}  // namespace
+
+std::string planToJson(const Plan& plan) {
+  json j;
+  j["format"] = Plan::kFormat;
+  j["status"] = plan.status;
+  j["scene"] = plan.scene;
+  j["planner"] = plan.planner;
+  j["seed"] = plan.seed;
+  j["options"] = plan.options;
+  if (plan.arms.size() == 1) {
+    const PlanArm& a = plan.arms.front();
+    j["hand"] = a.hand;
+    j["group"] = a.group;
+    j["joint_names"] = a.joint_names;
+    j["path"] = pathJson(a.path);
+    j["pruned_path"] = pathJson(a.pruned_path);
+  }
+  json arms = json::array();
+  for (const auto& a : plan.arms) arms.push_back(armJson(a));
+  j["arms"] = arms;
+  j["grasp"] = graspJson(plan.grasp);
+  json qot = json::array();
+  for (const auto& [t, q] : plan.stats.quality_over_time) qot.push_back({t, q});
+  const PlanStats& s = plan.stats;
+  j["stats"] = {{"total_time_s", s.total_time_s},     {"rrt_time_s", s.rrt_time_s},
+                {"approach_time_s", s.approach_time_s}, {"score_time_s", s.score_time_s},
+                {"nodes", s.nodes},                   {"collision_checks", s.collision_checks},
+                {"approach_trajectories", s.approach_trajectories}, {"grasp_scores", s.grasp_scores},
+                {"iterations", s.iterations},         {"quality_over_time", qot},
+                {"approach_sphere_counts", s.approach_sphere_counts}, {"extra", s.extra}};
+  return j.dump(1);
+}
+
+Plan planFromJson(const std::string& text, const std::string& where) {
+  json j;
+  try {
+    j = json::parse(text);
+  } catch (const json::parse_error& e) {
+    throw Error(where, std::string("malformed JSON: ") + e.what());
+  }
+  const Reader r{j, where, ""};
+  if (!j.is_object()) r.fail("expected a JSON object");
+  const double format = r.child("format").number();
+  if (format != Plan::kFormat) r.child("format").fail("unsupported plan format");
+  Plan p;
+  p.status = r.child("status").string();
+  if (p.status != "success" && p.status != "timeout") r.child("status").fail("expected success or timeout");
+  p.scene = r.child("scene").string();
+  if (r.has("planner")) p.planner = r.child("planner").string();
+  p.seed = static_cast<unsigned long long>(r.child("seed").number());
+  if (r.has("options"))
+    for (const auto& [k, v] : r.child("options").j.items()) p.options[k] = r.child("options").child(k).number();
+  const Reader arms = r.child("arms");
+  for (std::size_t i = 0; i < arms.size(); ++i) p.arms.push_back(readArm(arms.at(i)));
+  p.grasp = readGrasp(r.child("grasp"));
+  if (r.has("stats")) {
+    const Reader s = r.child("stats");
+    auto num = [&](const char* k, double& out) {
+      if (s.has(k)) out = s.child(k).number();
+    };
+    auto count = [&](const char* k, long& out) {
+      if (s.has(k)) out = static_cast<long>(s.child(k).number());
+    };
+    num("total_time_s", p.stats.total_time_s);
+    num("rrt_time_s", p.stats.rrt_time_s);
+    num("approach_time_s", p.stats.approach_time_s);
+    num("score_time_s", p.stats.score_time_s);
+    count("nodes", p.stats.nodes);
+    count("collision_checks", p.stats.collision_checks);
+    count("approach_trajectories", p.stats.approach_trajectories);
+    count("grasp_scores", p.stats.grasp_scores);
+    count("iterations", p.stats.iterations);
+    if (s.has("quality_over_time")) {
+      const Reader q = s.child("quality_over_time");
+      for (std::size_t i = 0; i < q.size(); ++i) p.stats.quality_over_time.emplace_back(q.at(i).at(0).number(), q.at(i).at(1).number());
+    }
+    if (s.has("approach_sphere_counts")) {
+      const Reader c = s.child("approach_sphere_counts");
+      for (std::size_t i = 0; i < c.size(); ++i) p.stats.approach_sphere_counts.push_back(static_cast<int>(c.at(i).number()));
+    }
+  }
+  return p;
+}
+
+void savePlan(const Plan& plan, const std::string& path) {
+  std::ofstream out(path);
+  if (!out) throw Error(path, "cannot open for writing");
+  out << planToJson(plan) << '\n';
+  if (!out) throw Error(path, "write failed");
+}
+
+Plan loadPlan(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw Error(path, "cannot open plan file");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return planFromJson(ss.str(), path);
+}
+
+}  // namespace graspsim

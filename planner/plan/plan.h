@@ -1,0 +1,70 @@
+#pragma once
+// Plan: what a planner returns and other tools read (validate, simulate, render, bench).
+// A plain struct with a versioned JSON round trip (format 1). World frame, SI units.
+//
+// Single-arm plans fill `arms` with one entry; bimanual plans with two ("left", "right") and
+// the combined grasp in `grasp`. The top-level joint_names / path / pruned_path mirror arms[0]
+// for single-arm plans, as the layout asks.
+
+#include <Eigen/Core>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace graspsim {
+
+struct PlanContact {
+  Eigen::Vector3d p = Eigen::Vector3d::Zero();  ///< on the object surface, world
+  Eigen::Vector3d n = Eigen::Vector3d::Zero();  ///< object's outward surface normal, world (unit)
+  std::string link;                             ///< the finger link that touches
+};
+
+struct PlanGrasp {
+  std::string hand;                                 ///< "right", "left", or "both"
+  std::map<std::string, double> hand_joint_values;  ///< closed finger joints (rad)
+  std::vector<PlanContact> contacts;
+  double epsilon = 0.0;  ///< grasp wrench space ε
+  double quality = 0.0;  ///< ϱ = ε / ε′
+  bool force_closure = false;
+};
+
+struct PlanArm {
+  std::string hand;
+  std::string group;
+  std::vector<std::string> joint_names;     ///< the planning group's joints, in path order
+  std::vector<Eigen::VectorXd> path;        ///< raw solution, start first
+  std::vector<Eigen::VectorXd> pruned_path; ///< after shortcutting
+  PlanGrasp grasp;
+};
+
+struct PlanStats {
+  double total_time_s = 0, rrt_time_s = 0, approach_time_s = 0, score_time_s = 0;
+  long nodes = 0, collision_checks = 0, approach_trajectories = 0, grasp_scores = 0, iterations = 0;
+  std::vector<std::pair<double, double>> quality_over_time;  ///< (t s, best ϱ so far)
+  std::vector<int> approach_sphere_counts;                   ///< nodes filed per ApproachSphere face
+  std::map<std::string, double> extra;                       ///< planner-specific figures
+};
+
+struct Plan {
+  static constexpr int kFormat = 1;
+  std::string status = "timeout";  ///< "success" or "timeout"
+  std::string scene;               ///< scene file
+  std::string planner = "grasp-rrt";
+  unsigned long long seed = 0;
+  std::map<std::string, double> options;  ///< the planner options used (numbers; flags as 0/1)
+  std::vector<PlanArm> arms;
+  PlanGrasp grasp;  ///< the grasp (single arm: arms[0].grasp; bimanual: the union)
+  PlanStats stats;
+
+  bool success() const { return status == "success"; }
+};
+
+/// JSON text of a plan (pretty-printed).
+std::string planToJson(const Plan& plan);
+/// Parses a plan; throws Error naming `where` (a file name) and the field on bad input.
+Plan planFromJson(const std::string& text, const std::string& where);
+/// File variants.
+void savePlan(const Plan& plan, const std::string& path);
+Plan loadPlan(const std::string& path);
+
+}  // namespace graspsim

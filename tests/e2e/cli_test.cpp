@@ -1,0 +1,160 @@
+// End-to-end: the graspsim program on the repository's real files. Each run captures exit
+// code, stdout and stderr; bad input must give exit code 2 and exactly one line on stderr
+// that names the file or option.
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+
+namespace {
+
+struct CliRun {
+  int code = -1;
+  std::string out, err;
+  int errLines() const {
+    int n = 0;
+    for (char c : err) n += c == '\n';
+    return n;
+  }
+};
+
+std::string src(const std::string& rel) { return std::string(GRASPSIM_SOURCE_DIR) + "/" + rel; }
+
+std::filesystem::path scratch() {
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  auto dir = std::filesystem::temp_directory_path() / "graspsim_e2e" / (std::string(info->test_suite_name()) + "." + info->name());
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+std::string slurp(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+/// Runs `graspsim ARGS` (args already shell-quoted by the caller where needed).
+CliRun graspsim(const std::string& args) {
+  const auto dir = std::filesystem::temp_directory_path() / "graspsim_e2e";
+  std::filesystem::create_directories(dir);
+  static int counter = 0;
+  const auto out = dir / ("out" + std::to_string(++counter)), err = dir / ("err" + std::to_string(counter));
+  const std::string cmd = std::string(GRASPSIM_EXE) + " " + args + " >" + out.string() + " 2>" + err.string();
+  const int status = std::system(cmd.c_str());
+  CliRun r;
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = slurp(out);
+  r.err = slurp(err);
+  return r;
+}
+
+std::string q(const std::string& s) { return "'" + s + "'"; }
+
+TEST(Cli, HelpForEverySubcommand) {
+  for (const char* sub : {"", "info", "kinematics", "check"}) {
+    const CliRun r = graspsim(std::string(sub) + " --help");
+    EXPECT_EQ(r.code, 0) << sub;
+    EXPECT_NE(r.out.find("Usage"), std::string::npos) << sub;
+  }
+  const CliRun none = graspsim("");
+  EXPECT_EQ(none.code, 2);
+  EXPECT_EQ(none.errLines(), 1) << none.err;
+}
+
+TEST(Cli, InfoOnTheDefaultSceneAsJson) {
+  const CliRun r = graspsim("info " + q(src("scenes/kitchen_drawer_cup.yaml")) + " --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_TRUE(j["groups"].contains("torso_right_arm"));
+  EXPECT_EQ(j["groups"]["torso_right_arm"].size(), 10u);
+  EXPECT_EQ(j["groups"]["torso_right_arm"][0], "Hip_Pitch");
+  EXPECT_GE(j["joints"].size(), 34u);
+  EXPECT_TRUE(j["start"]["valid"].get<bool>()) << j["start"]["detail"];
+  EXPECT_EQ(j["hands"].size(), 2u);
+  const CliRun text = graspsim("info " + q(src("scenes/kitchen_drawer_cup.yaml")));
+  EXPECT_EQ(text.code, 0);
+  EXPECT_NE(text.out.find("collision-free"), std::string::npos);
+}
+
+TEST(Cli, InfoOnAUrdf) {
+  const CliRun r = graspsim("info " + q(src("robots/armar3/armar3.urdf")) + " --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["groups"]["right_arm"].size(), 7u);
+}
+
+TEST(Cli, KinematicsMatchesTheReferenceGcp) {
+  const CliRun r = graspsim("kinematics --robot " + q(src("robots/armar3/armar3.urdf")) +
+                         " --group torso_right_arm --q 0,0,0,0,0,0,0,0,0,0 --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["frame"], "GCP_R");
+  EXPECT_NEAR(j["position"][0].get<double>(), 0.2898, 5e-4);
+  EXPECT_NEAR(j["position"][1].get<double>(), 0.473, 5e-4);
+  EXPECT_NEAR(j["position"][2].get<double>(), 1.111, 5e-4);
+  EXPECT_EQ(j["jacobian"].size(), 6u);
+  EXPECT_EQ(j["jacobian"][0].size(), 10u);
+  EXPECT_EQ(j["matrix"].size(), 4u);
+  EXPECT_EQ(j["quaternion_wxyz"].size(), 4u);
+  const CliRun f = graspsim("kinematics --robot " + q(src("robots/armar3/armar3.urdf")) +
+                         " --group right_arm --q 0,0,0,0,0,0,0 --frame Elbow_R --json");
+  ASSERT_EQ(f.code, 0) << f.err;
+  EXPECT_NEAR(nlohmann::json::parse(f.out)["position"][0].get<double>(), 0.3122, 5e-4);
+}
+
+TEST(Cli, CheckReportsValidAndTheFirstCollidingPair) {
+  const std::string scene = q(src("scenes/kitchen_drawer_cup.yaml"));
+  const CliRun start = graspsim("check " + scene + " --json");
+  EXPECT_EQ(start.code, 0) << start.out << start.err;
+  EXPECT_TRUE(nlohmann::json::parse(start.out)["valid"].get<bool>());
+  // The start configuration, given through the group's values.
+  const CliRun same = graspsim("check " + scene + " --group torso_right_arm --q 0,0,0,0.85,0,-0.16,0.55,0,0,0 --json");
+  EXPECT_EQ(same.code, 0) << same.out;
+  // Hip bent fully forward with the right arm hanging down: into the counter.
+  const CliRun down = graspsim("check " + scene + " --group torso_right_arm --q 0.78,0,0,0,0,-0.16,0.55,0,0,0 --json");
+  EXPECT_EQ(down.code, 1) << down.out << down.err;
+  const auto j = nlohmann::json::parse(down.out);
+  EXPECT_FALSE(j["valid"].get<bool>());
+  EXPECT_EQ(j["pair"].size(), 2u);
+}
+
+TEST(Cli, BadInputGivesOneLineAndExitCode2) {
+  const auto dir = scratch();
+  const std::string scene = q(src("scenes/kitchen_drawer_cup.yaml"));
+  const std::string urdf = q(src("robots/armar3/armar3.urdf"));
+  std::ofstream(dir / "bad.yaml") << "format: 1\nname: [unclosed\n";
+  std::ofstream(dir / "bad.urdf") << "<robot name='x'><link name='a'>";
+  std::ofstream(dir / "nomesh.yaml") << slurp(src("scenes/kitchen_drawer_cup.yaml"));
+  const struct {
+    std::string args, expect;
+  } cases[] = {
+      {"info " + q((dir / "bad.yaml").string()), "bad.yaml: malformed YAML"},
+      {"info " + q((dir / "missing.yaml").string()), "missing.yaml: file not found"},
+      {"info " + q((dir / "bad.urdf").string()), "bad.urdf: malformed URDF"},
+      {"kinematics --robot " + urdf + " --group nope --q 0", "--group: unknown group 'nope'"},
+      {"kinematics --robot " + urdf + " --group right_arm --q 0,0,0", "--q: group 'right_arm' has 7 joints, got 3"},
+      {"kinematics --robot " + urdf + " --group right_arm --q 0,0,nan,0,0,0,0", "--q: value 3 is not finite"},
+      {"kinematics --robot " + urdf + " --group right_arm --q 0,0,x,0,0,0,0", "--q: value 3 ('x') is not a number"},
+      {"kinematics --robot " + urdf + " --group right_arm --q 9,0,0,0,0,0,0", "--q: value 1 (9.000000) is outside the limits"},
+      {"kinematics --robot " + urdf + " --group right_arm --q 0,0,0,0,0,0,0 --frame Nose", "--frame: unknown link or frame 'Nose'"},
+      {"check " + scene + " --group torso_right_arm --q 0,0", "--q: group 'torso_right_arm' has 10 joints, got 2"},
+      {"check " + scene + " --q 0,0", "--q: needs --group"},
+      {"info", "input is required"},
+  };
+  for (const auto& c : cases) {
+    const CliRun r = graspsim(c.args);
+    EXPECT_EQ(r.code, 2) << c.args << "\n" << r.err;
+    EXPECT_EQ(r.errLines(), 1) << c.args << "\n" << r.err;
+    EXPECT_NE(r.err.find(c.expect), std::string::npos) << c.args << "\n" << r.err;
+  }
+}
+
+}  // namespace
