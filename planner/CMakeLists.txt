@@ -10,6 +10,8 @@ add_library(graspsim_planner SHARED
   scene/scene.cpp
   collision/collision_world.cpp
   plan/plan.cpp
+  motion/tree.cpp
+  grasp/approach_sphere.cpp
 )
 add_library(graspsim::planner ALIAS graspsim_planner)
 set_target_properties(graspsim_planner PROPERTIES EXPORT_NAME planner OUTPUT_NAME graspsim_planner

@@ -153,6 +153,16 @@ std::string planToJson(const Plan& plan) {
                 {"approach_trajectories", s.approach_trajectories}, {"grasp_scores", s.grasp_scores},
                 {"iterations", s.iterations},         {"quality_over_time", qot},
                 {"approach_sphere_counts", s.approach_sphere_counts}, {"extra", s.extra}};
+  if (!plan.search.empty()) {
+    auto edges = [](const std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>>& list) {
+      json a = json::array();
+      for (const auto& [p0, p1] : list) a.push_back({p0.x(), p0.y(), p0.z(), p1.x(), p1.y(), p1.z()});
+      return a;
+    };
+    j["search"] = {{"tree_edges", edges(plan.search.tree_edges)},
+                   {"approach_edges", edges(plan.search.approach_edges)},
+                   {"approach_sphere", {{"centre", vec(plan.search.sphere_centre)}, {"subdivisions", plan.search.sphere_subdivisions}}}};
+  }
   return j.dump(1);
 }
 
@@ -202,6 +212,24 @@ Plan planFromJson(const std::string& text, const std::string& where) {
     if (s.has("approach_sphere_counts")) {
       const Reader c = s.child("approach_sphere_counts");
       for (std::size_t i = 0; i < c.size(); ++i) p.stats.approach_sphere_counts.push_back(static_cast<int>(c.at(i).number()));
+    }
+  }
+  if (r.has("search")) {
+    const Reader s = r.child("search");
+    auto edges = [&](const char* key, std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>>& out) {
+      if (!s.has(key)) return;
+      const Reader list = s.child(key);
+      for (std::size_t i = 0; i < list.size(); ++i) {
+        const Eigen::VectorXd e = list.at(i).vector();
+        if (e.size() != 6) list.at(i).fail("expected 6 numbers");
+        out.emplace_back(e.head<3>(), e.tail<3>());
+      }
+    };
+    edges("tree_edges", p.search.tree_edges);
+    edges("approach_edges", p.search.approach_edges);
+    if (s.has("approach_sphere")) {
+      p.search.sphere_centre = s.child("approach_sphere").child("centre").vector3();
+      p.search.sphere_subdivisions = static_cast<int>(s.child("approach_sphere").child("subdivisions").number());
     }
   }
   return p;

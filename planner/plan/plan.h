@@ -45,6 +45,15 @@ struct PlanStats {
   std::map<std::string, double> extra;                       ///< planner-specific figures
 };
 
+/// What the search looked like, for pictures (optional in files: written by `plan --save-search`).
+struct PlanSearch {
+  std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> tree_edges;      ///< GCP positions at both ends of RRT edges
+  std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> approach_edges;  ///< GCP positions along approach motions
+  Eigen::Vector3d sphere_centre = Eigen::Vector3d::Zero();                  ///< ApproachSphere centre (world)
+  int sphere_subdivisions = 2;                                              ///< geodesic level (faces: 20 * 4^level)
+  bool empty() const { return tree_edges.empty() && approach_edges.empty(); }
+};
+
 struct Plan {
   static constexpr int kFormat = 1;
   std::string status = "timeout";  ///< "success" or "timeout"
@@ -55,6 +64,7 @@ struct Plan {
   std::vector<PlanArm> arms;
   PlanGrasp grasp;  ///< the grasp (single arm: arms[0].grasp; bimanual: the union)
   PlanStats stats;
+  PlanSearch search;
 
   bool success() const { return status == "success"; }
 };
