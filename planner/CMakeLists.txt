@@ -12,6 +12,14 @@ add_library(graspsim_planner SHARED
   plan/plan.cpp
   motion/tree.cpp
   grasp/approach_sphere.cpp
+  grasp/wrench_space.cpp
+  grasp/object_wrench_space.cpp
+  grasp/hand_closing.cpp
+  grasp/grasp_evaluation.cpp
+  grasp/approach.cpp
+  motion/motion_validator.cpp
+  motion/path_pruning.cpp
+  planners/grasp_rrt.cpp
 )
 add_library(graspsim::planner ALIAS graspsim_planner)
 set_target_properties(graspsim_planner PROPERTIES EXPORT_NAME planner OUTPUT_NAME graspsim_planner

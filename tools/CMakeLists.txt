@@ -5,6 +5,8 @@ add_executable(graspsim
   graspsim/cmd_info.cpp
   graspsim/cmd_kinematics.cpp
   graspsim/cmd_check.cpp
+  graspsim/cmd_plan.cpp
+  graspsim/cmd_validate.cpp
 )
 target_compile_definitions(graspsim PRIVATE GRASPSIM_VERSION="${PROJECT_VERSION}")
 target_link_libraries(graspsim PRIVATE graspsim::planner graspsim::sim CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -229,6 +229,49 @@ class TriangleQuery : public btTriangleCallback {
   bool first_hit_only_;
 };
 
+/// Closest point of triangle (a, b, c) to p (Ericson, Real-Time Collision Detection, 5.1.5).
+Eigen::Vector3d closestOnTriangle(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                                  const Eigen::Vector3d& c) {
+  const Eigen::Vector3d ab = b - a, ac = c - a, ap = p - a;
+  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
+  if (d1 <= 0 && d2 <= 0) return a;
+  const Eigen::Vector3d bp = p - b;
+  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
+  if (d3 >= 0 && d4 <= d3) return b;
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0 && d1 >= 0 && d3 <= 0) return a + ab * (d1 / (d1 - d3));
+  const Eigen::Vector3d cp = p - c;
+  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
+  if (d6 >= 0 && d5 <= d6) return c;
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0 && d2 >= 0 && d6 <= 0) return a + ac * (d2 / (d2 - d6));
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0) return b + (c - b) * ((d4 - d3) / ((d4 - d3) + (d5 - d6)));
+  const double denom = 1.0 / (va + vb + vc);
+  return a + ab * (vb * denom) + ac * (vc * denom);
+}
+
+/// Keeps the triangle closest to a point (mesh frame).
+class PointQuery : public btTriangleCallback {
+ public:
+  explicit PointQuery(const Eigen::Vector3d& p) : p_(p) {}
+  void processTriangle(btVector3* tri, int, int triangle_index) override {
+    const Eigen::Vector3d q = closestOnTriangle(p_, toEigen(tri[0]), toEigen(tri[1]), toEigen(tri[2]));
+    const double d = (q - p_).norm();
+    if (d < best_distance) {
+      best_distance = d;
+      best_point = q;
+      best_triangle = triangle_index;
+    }
+  }
+  double best_distance = INFINITY;
+  Eigen::Vector3d best_point = Eigen::Vector3d::Zero();
+  int best_triangle = -1;
+
+ private:
+  Eigen::Vector3d p_;
+};
+
 }  // namespace
 
 struct CollisionWorld::Impl {
@@ -465,6 +508,26 @@ bool CollisionWorld::isEdgeValid(const JointGroup& group, const Eigen::VectorXd&
     intervals.swap(next);
   }
   return true;
+}
+
+CollisionWorld::SurfaceQuery CollisionWorld::closestObjectPoint(const Eigen::Vector3d& p_W) const {
+  const ConcaveMesh& m = *impl_->object;
+  const Eigen::Vector3d p_M = m.X_WM.inverse() * p_W;
+  const Eigen::Vector3d extent = toEigen(m.aabb_max - m.aabb_min);
+  SurfaceQuery out;
+  // Grow the search box until it holds a triangle no farther than its half size.
+  for (double r = 0.01;; r *= 2.0) {
+    PointQuery q(p_M);
+    const btVector3 c(p_M.x(), p_M.y(), p_M.z()), pad(r, r, r);
+    m.bvh->processAllTriangles(&q, c - pad, c + pad);
+    if (q.best_triangle >= 0 && (q.best_distance <= r || r > 4.0 * extent.norm() + 10.0)) {
+      out.p_W = m.X_WM * q.best_point;
+      out.n_W = m.X_WM.linear() * m.mesh->faceNormal(q.best_triangle);
+      out.distance = q.best_distance;
+      return out;
+    }
+    if (r > 1e4) return out;
+  }
 }
 
 bool CollisionWorld::linkHitsEnvironment(int link) {

@@ -95,6 +95,15 @@ class CollisionWorld {
   /// The same for every link within `threshold` of the object: one record per link, its closest point.
   std::vector<LinkObjectProximity> objectProximities(const std::vector<int>& links, double threshold);
 
+  /// The point of the object surface closest to p_W, with the object's outward normal there
+  /// (the face normal of the closest triangle) and the distance.
+  struct SurfaceQuery {
+    Eigen::Vector3d p_W = Eigen::Vector3d::Zero();
+    Eigen::Vector3d n_W = Eigen::Vector3d::Zero();
+    double distance = INFINITY;
+  };
+  SurfaceQuery closestObjectPoint(const Eigen::Vector3d& p_W) const;
+
   /// Number of configuration checks since construction (edge points included).
   long checkCount() const { return check_count_; }
 

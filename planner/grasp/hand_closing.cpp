@@ -1,0 +1,105 @@
+#include "grasp/hand_closing.h"
+
+#include <algorithm>
+
+namespace graspsim {
+
+namespace {
+
+void subtree(const RobotModel& m, int link, std::vector<int>& out) {
+  out.push_back(link);
+  for (int j : m.links[link].child_joints) subtree(m, m.joints[j].child_link, out);
+}
+
+struct JointState {
+  FingerJoint spec;
+  std::vector<int> moved_links;  // links this joint moves
+  std::vector<int> others;       // hand links of the other fingers
+  bool moving = true;
+};
+
+}  // namespace
+
+void applyPreshape(const HandSpec& hand, int preshape, Eigen::VectorXd& q_full) {
+  for (const auto& [qi, v] : hand.preshapes.at(preshape).values) q_full[qi] = v;
+}
+
+HandClosingResult closeHand(CollisionWorld& world, const HandSpec& hand, const Eigen::VectorXd& q_full,
+                            const HandClosingOptions& options) {
+  const RobotModel& m = world.model();
+  // Per finger: its links; per joint: the links it moves and the links it must not enter.
+  std::vector<std::vector<int>> finger_links(hand.fingers.size());
+  for (std::size_t f = 0; f < hand.fingers.size(); ++f) {
+    for (const auto& fj : hand.fingers[f].joints) subtree(m, m.joints[fj.joint].child_link, finger_links[f]);
+    std::sort(finger_links[f].begin(), finger_links[f].end());
+    finger_links[f].erase(std::unique(finger_links[f].begin(), finger_links[f].end()), finger_links[f].end());
+  }
+  std::vector<std::vector<JointState>> fingers(hand.fingers.size());
+  for (std::size_t f = 0; f < hand.fingers.size(); ++f) {
+    for (const auto& fj : hand.fingers[f].joints) {
+      JointState js;
+      js.spec = fj;
+      subtree(m, m.joints[fj.joint].child_link, js.moved_links);
+      for (std::size_t g = 0; g < hand.fingers.size(); ++g)
+        if (g != f) js.others.insert(js.others.end(), finger_links[g].begin(), finger_links[g].end());
+      if (fj.stop_on_palm) js.others.insert(js.others.end(), hand.static_links.begin(), hand.static_links.end());
+      fingers[f].push_back(js);
+    }
+  }
+
+  HandClosingResult out;
+  out.q = q_full;
+  auto blocked = [&](const JointState& js) {
+    for (int l : js.moved_links) {
+      if (world.linkHitsObject(l) || world.linkHitsEnvironment(l)) return true;
+      for (int o : js.others)
+        if (world.linksCollide(l, o)) return true;
+    }
+    return false;
+  };
+
+  // Lockstep rounds: each moving joint of each finger takes one step.
+  bool any_moving = true;
+  while (any_moving) {
+    any_moving = false;
+    for (auto& finger : fingers) {
+      for (auto& js : finger) {
+        if (!js.moving) continue;
+        const Joint& joint = m.joints[js.spec.joint];
+        const double limit = js.spec.direction > 0 ? joint.upper : joint.lower;
+        const double from = out.q[js.spec.q_index];
+        double to = from + js.spec.direction * options.step;
+        const bool at_limit = js.spec.direction > 0 ? to >= limit : to <= limit;
+        if (at_limit) to = limit;
+        out.q[js.spec.q_index] = to;
+        world.setConfiguration(out.q);
+        ++out.steps;
+        if (blocked(js)) {
+          // Bisect between the last free value and the blocked one.
+          double free_value = from, hit_value = to;
+          for (int k = 0; k < options.refine_iterations; ++k) {
+            const double mid = 0.5 * (free_value + hit_value);
+            out.q[js.spec.q_index] = mid;
+            world.setConfiguration(out.q);
+            ++out.steps;
+            (blocked(js) ? hit_value : free_value) = mid;
+          }
+          out.q[js.spec.q_index] = free_value;
+          js.moving = false;
+        } else if (at_limit) {
+          js.moving = false;
+        }
+        any_moving = any_moving || js.moving;
+      }
+    }
+  }
+
+  // Contacts: the contact links that ended up touching the object.
+  world.setConfiguration(out.q);
+  for (const auto& p : world.objectProximities(hand.contact_links, options.contact_distance)) {
+    out.contacts.push_back({p.link, p.p_object_W, p.n_object_W, p.distance});
+  }
+  return out;
+}
+
+}  // namespace graspsim

@@ -1,0 +1,37 @@
+#include "motion/path_pruning.h"
+
+namespace graspsim {
+
+double pathLength(const std::vector<Eigen::VectorXd>& path) {
+  double len = 0.0;
+  for (std::size_t i = 1; i < path.size(); ++i) len += (path[i] - path[i - 1]).norm();
+  return len;
+}
+
+std::vector<Eigen::VectorXd> prunePath(const std::vector<Eigen::VectorXd>& input, const EdgeValidator& edge_valid,
+                                       std::mt19937_64& rng, const PruningOptions& options) {
+  std::vector<Eigen::VectorXd> path = input;
+  // 1. Random shortcuts: join path[i] and path[j] directly when that is shorter and valid.
+  for (int attempt = 0; attempt < options.shortcut_attempts && path.size() > 2; ++attempt) {
+    const int n = static_cast<int>(path.size());
+    const int i = std::uniform_int_distribution<int>(0, n - 3)(rng);
+    const int j = i + 2 + std::uniform_int_distribution<int>(0, std::min(options.max_window, n - 1 - i) - 2)(rng);
+    double along = 0.0;
+    for (int k = i + 1; k <= j; ++k) along += (path[k] - path[k - 1]).norm();
+    if ((path[j] - path[i]).norm() >= 0.99 * along) continue;
+    if (!edge_valid(path[i], path[j])) continue;
+    path.erase(path.begin() + i + 1, path.begin() + j);
+  }
+  // 2. Deterministic pass: drop every point whose neighbours see each other.
+  for (std::size_t i = 0; i + 2 < path.size();) {
+    if (edge_valid(path[i], path[i + 2])) {
+      path.erase(path.begin() + static_cast<long>(i) + 1);
+      if (i > 0) --i;
+    } else {
+      ++i;
+    }
+  }
+  return path;
+}
+
+}  // namespace graspsim

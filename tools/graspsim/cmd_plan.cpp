@@ -1,0 +1,87 @@
+// graspsim plan SCENE [--hand H] [--seed N] [--timeout S] [--iterations N] [--min-quality Q]
+//                [--anytime S] [--save-search] --out plan.json
+// Plans a reach-and-grasp motion with Grasp-RRT. Exit 0 success, 1 no solution within the
+// budget (the plan is still written, with status "timeout"), 2 bad input.
+
+#include <iomanip>
+#include <iostream>
+#include <memory>
+
+#include "commands.h"
+#include "core/error.h"
+#include "planners/grasp_rrt.h"
+#include "scene/scene.h"
+
+namespace graspsim::cli {
+namespace {
+
+struct PlanOptions {
+  std::string scene, out, planner = "grasp-rrt";
+  unsigned long long seed = 1;
+  GraspRrtOptions rrt;
+  bool quiet = false;
+};
+
+void validate(const PlanOptions& o) {
+  auto positive = [](double v, const char* name) {
+    if (!(v > 0.0) || !std::isfinite(v)) throw Error(name, "must be a positive number");
+  };
+  if (!(o.rrt.timeout_s >= 0.0) || !std::isfinite(o.rrt.timeout_s)) throw Error("--timeout", "must be >= 0 (0: none)");
+  if (o.rrt.max_iterations < 0) throw Error("--iterations", "must be >= 0 (0: unlimited)");
+  if (o.rrt.timeout_s == 0.0 && o.rrt.max_iterations == 0 && o.rrt.anytime_s == 0.0)
+    throw Error("--timeout", "give a time-out or an iteration budget: an unbounded search may never end");
+  if (!(o.rrt.anytime_s >= 0.0)) throw Error("--anytime", "must be >= 0");
+  if (!(o.rrt.evaluation.min_quality >= 0.0)) throw Error("--min-quality", "must be >= 0");
+  if (o.rrt.grasp_probability <= 0.0 || o.rrt.grasp_probability > 1.0) throw Error("--grasp-probability", "must lie in (0, 1]");
+  if (o.rrt.evaluation.min_contacts < 2) throw Error("--min-contacts", "must be at least 2");
+  positive(o.rrt.edge_resolution_m, "--edge-resolution");
+  if (o.planner != "grasp-rrt") throw Error("--planner", "unknown planner '" + o.planner + "' (available: grasp-rrt)");
+}
+
+int runPlan(const PlanOptions& o) {
+  validate(o);
+  const auto scene = loadScene(o.scene);
+  const Plan plan = planGraspRrt(scene, o.rrt, o.seed);
+  if (!o.out.empty()) savePlan(plan, o.out);
+  if (!o.quiet) {
+    const PlanStats& s = plan.stats;
+    std::cerr << std::fixed << std::setprecision(3) << "graspsim plan: " << plan.status << " in " << s.total_time_s
+              << " s (rrt " << s.rrt_time_s << ", approach " << s.approach_time_s << ", score " << s.score_time_s << "), "
+              << s.nodes << " nodes, " << s.approach_trajectories << " approaches, " << s.grasp_scores << " grasp scores";
+    if (plan.success())
+      std::cerr << "; grasp: " << plan.grasp.contacts.size() << " contacts, quality " << std::setprecision(4)
+                << plan.grasp.quality << ", pruned path " << plan.arms[0].pruned_path.size() << " waypoints";
+    std::cerr << (o.out.empty() ? "" : "; wrote " + o.out) << '\n';
+  }
+  return plan.success() ? 0 : 1;
+}
+
+}  // namespace
+
+void addPlanCommand(CLI::App& root, int& exit_code) {
+  auto o = std::make_shared<PlanOptions>();
+  CLI::App* sub = root.add_subcommand("plan", "Plan a collision-free reach-and-grasp motion (exit 0 success, 1 no solution within the budget)");
+  sub->add_option("scene", o->scene, "Scene file")->required();
+  sub->add_option("--out", o->out, "Write the plan (JSON) here");
+  sub->add_option("--planner", o->planner, "Planner")->capture_default_str();
+  sub->add_option("--hand", o->rrt.hand, "Hand (default: the scene task's)");
+  sub->add_option("--group", o->rrt.group, "Planning group (default: the scene's for the hand)");
+  sub->add_option("--preshape", o->rrt.preshape, "Hand preshape (default: the hand's first)");
+  sub->add_option("--seed", o->seed, "Random seed")->capture_default_str();
+  sub->add_option("--timeout", o->rrt.timeout_s, "Wall-clock time-out in s (0: none)")->capture_default_str();
+  sub->add_option("--iterations", o->rrt.max_iterations, "Iteration budget (0: unlimited)")->capture_default_str();
+  sub->add_option("--min-quality", o->rrt.evaluation.min_quality, "Minimum grasp quality rho (0: any force-closure grasp)")
+      ->capture_default_str();
+  sub->add_option("--min-contacts", o->rrt.evaluation.min_contacts, "Minimum contacts on the object")->capture_default_str();
+  sub->add_option("--anytime", o->rrt.anytime_s, "Keep searching for S seconds and return the best grasp (0: stop at the first)")
+      ->capture_default_str();
+  sub->add_option("--grasp-probability", o->rrt.grasp_probability, "Probability of a grasp attempt per iteration")
+      ->capture_default_str();
+  sub->add_option("--edge-resolution", o->rrt.edge_resolution_m, "Edge check spacing: metres of robot motion")
+      ->capture_default_str();
+  sub->add_flag("--save-search", o->rrt.record_search, "Record the tree and approach edges in the plan (for render)");
+  sub->add_flag("--quiet", o->quiet, "No summary line on stderr");
+  sub->callback([o, &exit_code] { exit_code = runPlan(*o); });
+}
+
+}  // namespace graspsim::cli

@@ -1,0 +1,35 @@
+#pragma once
+// Matching a plan's arms to a scene: the planning group by the plan's joint names, and the
+// closed finger values by name. Throws Error naming the plan file when they do not fit.
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/error.h"
+#include "plan/plan.h"
+#include "scene/scene.h"
+
+namespace graspsim::cli {
+
+struct MatchedArm {
+  JointGroup group;
+  const HandSpec* hand = nullptr;
+  std::vector<std::pair<int, double>> finger_values;  ///< (q index, value)
+};
+
+inline MatchedArm matchArm(const Scene& scene, const PlanArm& arm, const std::string& plan_file) {
+  MatchedArm m;
+  const RobotModel& model = scene.robot->model;
+  m.hand = scene.robot->findHand(arm.hand);
+  if (!m.hand) throw Error(plan_file, "arms: the scene's robot has no hand '" + arm.hand + "'");
+  m.group = makeJointGroup(model, arm.group.empty() ? "plan" : arm.group, arm.joint_names, plan_file + ": joint_names");
+  for (const auto& [name, v] : arm.grasp.hand_joint_values) {
+    const int j = model.findJoint(name);
+    if (j < 0 || !model.joints[j].movable()) throw Error(plan_file, "grasp.hand_joint_values: unknown joint '" + name + "'");
+    m.finger_values.emplace_back(model.joints[j].q_index, v);
+  }
+  return m;
+}
+
+}  // namespace graspsim::cli
