@@ -11,6 +11,9 @@ add_executable(unit_tests
   unit/collision_test.cpp
   unit/retime_test.cpp
   unit/plan_test.cpp
+  unit/grasp_test.cpp
+  unit/grasp_rrt_test.cpp
+  unit/wrench_space_test.cpp
 )
 target_link_libraries(unit_tests PRIVATE graspsim::planner graspsim::sim GTest::gtest_main)
 target_compile_definitions(unit_tests PRIVATE GRASPSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -25,7 +28,8 @@ gtest_discover_tests(e2e_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} PROPERTIE
 # Benchmarks cannot rot: each runs once, minimally, as a smoke test.
 if(GRASPSIM_BUILD_BENCH)
   add_test(NAME bench_collision_smoke COMMAND bench_collision --benchmark_min_time=0.001 --benchmark_repetitions=1)
-  set_tests_properties(bench_collision_smoke PROPERTIES LABELS bench)
+  add_test(NAME bench_wrench_space_smoke COMMAND bench_wrench_space --benchmark_min_time=0.001 --benchmark_repetitions=1)
+  set_tests_properties(bench_collision_smoke bench_wrench_space_smoke PROPERTIES LABELS bench)
 endif()
 
 # find_package(graspsim) from a downstream project: install into a scratch prefix, then

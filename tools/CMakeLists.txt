@@ -7,6 +7,8 @@ add_executable(graspsim
   graspsim/cmd_check.cpp
   graspsim/cmd_plan.cpp
   graspsim/cmd_validate.cpp
+  graspsim/cmd_bench.cpp
+  graspsim/cmd_quality.cpp
 )
 target_compile_definitions(graspsim PRIVATE GRASPSIM_VERSION="${PROJECT_VERSION}")
 target_link_libraries(graspsim PRIVATE graspsim::planner graspsim::sim CLI11::CLI11 nlohmann_json::nlohmann_json)
@@ -17,4 +19,6 @@ if(GRASPSIM_BUILD_BENCH)
   add_executable(bench_collision bench/bench_collision.cpp)
   target_link_libraries(bench_collision PRIVATE graspsim::planner benchmark::benchmark)
   target_compile_definitions(bench_collision PRIVATE GRASPSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_executable(bench_wrench_space bench/bench_wrench_space.cpp)
+  target_link_libraries(bench_wrench_space PRIVATE graspsim::planner benchmark::benchmark benchmark::benchmark_main)
 endif()

@@ -91,7 +91,8 @@ enum class LpVerdict { kNoPositiveCombination, kFeasible, kUndecided };
 // positively span R^6, i.e. iff the origin is in the interior of conv(W). Substituting
 // alpha = 1/n + beta asks for beta >= 0 with W beta = b := -mean(w); phase 1 of the simplex
 // method (artificial variables, minimise their sum) answers it. Dantzig's rule, switching to
-// Bland's rule after a run of non-improving pivots; the iteration cap returns kUndecided.
+// Bland's rule after a run of non-improving pivots; the pivot cap returns kUndecided (the
+// expanding hull then decides).
 LpVerdict positiveCombinationLp(const WrenchSet& W) {
   const int n = static_cast<int>(W.cols());
   const int cols = n + kDim;  // beta, artificials; the right-hand side is kept apart
@@ -119,7 +120,8 @@ LpVerdict positiveCombinationLp(const WrenchSet& W) {
   double objective = rhs.sum();
   if (objective <= kFeasibleTol) return LpVerdict::kFeasible;
 
-  const int max_iterations = 20 * (n + kDim);
+  // With six rows the simplex needs few pivots (6 on OWS sets, at most 16 on 3000 test grasps).
+  const int max_iterations = 64 * kDim;
   int stalled = 0;
   for (int iteration = 0; iteration < max_iterations; ++iteration) {
     // Entering column: most negative reduced cost (Bland: the first negative one).
@@ -206,6 +208,7 @@ class ExpandingHull {
       if (h <= kForceClosureTolerance) return Outcome::kOriginOutside;  // epsilon <= h(u) <= tol
       // 3. Nothing beyond the facet: it supports W, so it is (part of) the nearest facet of conv(W).
       if (h - facets_[f].offset <= tol_) {
+        if (facets_[f].offset <= 0.0) return Outcome::kOriginOutside;  // origin on or behind it
         *epsilon = std::min(h, refinedSupport(u, facets_[f].offset));
         return Outcome::kEpsilon;
       }

@@ -39,13 +39,14 @@
 //   (EPA-style) is grown only towards the origin: take the nearest facet of the current partial
 //   hull, add the wrench that lies furthest beyond it, until the nearest facet supports the whole
 //   set; epsilon is then the support value of the wrench set along that facet's unit normal (a
-//   certified upper bound, equal to epsilon up to ~1e-11). If that construction meets a
-//   numerical inconsistency it falls back to kQhull. The unit test checks kFast against kQhull to
-//   1e-9 on a corpus.
+//   certified upper bound, tight to ~1e-11 times the largest wrench norm). If that construction
+//   meets a numerical inconsistency it falls back to kQhull. The unit test checks kFast against
+//   kQhull to 1e-9 on a corpus. (On large degenerate sets, e.g. an OWS of a box, QJ retries with
+//   a joggle raised to 1e-8..1e-7 and its epsilon drifts by up to ~2e-8; there kFast matched
+//   qhull's unjoggled "Qt" to 1e-12.)
 
 #include <Eigen/Core>
 #include <optional>
-#include <string>
 #include <vector>
 
 namespace graspsim {
@@ -53,7 +54,7 @@ namespace graspsim {
 struct TriangleMesh;
 
 /// Force closure iff epsilon > kForceClosureTolerance (absolute, in the dimensionless wrench units
-/// above; typical force-closure grasps have epsilon 1e-3..0.3). Any wrench set whose smallest
+/// above; force-closure grasps typically have epsilon 1e-3..0.5). Any wrench set whose smallest
 /// singular value is at or below this value is rank deficient for our purposes (epsilon <= sigma_min).
 inline constexpr double kForceClosureTolerance = 1e-9;
 
@@ -150,8 +151,9 @@ struct GwsResult {
   /// Ferrari-Canny epsilon: distance from the origin to the nearest hull facet (dimensionless
   /// wrench units, see the header comment); exactly 0 without force closure.
   double epsilon = 0.0;
-  /// 6D hull volume (wrench units^6) if GwsOptions::compute_volume, else nullopt; 0 if the
-  /// wrenches are too few, invalid, rank deficient or qhull failed.
+  /// 6D hull volume (wrench units^6, from qhull) if GwsOptions::compute_volume, else nullopt.
+  /// 0 if the wrenches are too few or invalid or qhull failed, and (kFast) if rank deficient;
+  /// kQhull reports qhull's joggled value there (about 1e-11 for two antipodal contacts).
   std::optional<double> volume;
   int num_wrenches = 0;            ///< columns of the wrench set
   GwsPath path = GwsPath::kInputCheck;

@@ -139,12 +139,6 @@ class GraspRrtSearch {
     // The approach configurations join the tree (and the ApproachSphere).
     int last = node;
     for (const auto& q : approach.path) last = addNode(q, last, true);
-    {
-      const double d = world_.closestObjectPoint(tree_.node(last).X_WG.translation()).distance;
-      if (d < 0.03) stats_.extra["approach_end_near_object"] += 1;
-      if (d < 0.10) stats_.extra["approach_end_within_10cm"] += 1;
-      stats_.extra["approach_start_distance_sum"] += (n.X_WG.translation() - surface.p_W).norm();
-    }
     const auto t_score = Clock::now();
     stats_.approach_time_s += seconds(t_start, t_score);
     if (approach.status == ApproachStatus::Collision || approach.status == ApproachStatus::Reached) {

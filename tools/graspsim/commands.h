@@ -12,5 +12,7 @@ void addKinematicsCommand(CLI::App& root, int& exit_code);
 void addCheckCommand(CLI::App& root, int& exit_code);
 void addPlanCommand(CLI::App& root, int& exit_code);
 void addValidateCommand(CLI::App& root, int& exit_code);
+void addBenchCommand(CLI::App& root, int& exit_code);
+void addQualityCommand(CLI::App& root, int& exit_code);
 
 }  // namespace graspsim::cli

@@ -18,6 +18,8 @@ int main(int argc, char** argv) {
   graspsim::cli::addCheckCommand(app, exit_code);
   graspsim::cli::addPlanCommand(app, exit_code);
   graspsim::cli::addValidateCommand(app, exit_code);
+  graspsim::cli::addBenchCommand(app, exit_code);
+  graspsim::cli::addQualityCommand(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -1,0 +1,188 @@
+// The pieces of Grasp-RRT: ApproachSphere geometry and selection, the swept-radius edge bound,
+// the Jacobian approach, hand closing, path pruning.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "collision/collision_world.h"
+#include "grasp/approach.h"
+#include "grasp/approach_sphere.h"
+#include "grasp/grasp_evaluation.h"
+#include "grasp/hand_closing.h"
+#include "motion/motion_validator.h"
+#include "motion/path_pruning.h"
+#include "scene/scene.h"
+#include "test_util.h"
+
+namespace graspsim {
+namespace {
+
+using test::sourcePath;
+
+TEST(ApproachSphere, GeodesicFacesCoverTheSphereOnce) {
+  const GeodesicSphere s = makeGeodesicSphere(2);
+  EXPECT_EQ(s.faces.size(), 320u);
+  ApproachSphere sphere(Eigen::Vector3d::Zero(), 1.0, 2);
+  for (int f = 0; f < sphere.faceCount(); ++f) EXPECT_EQ(sphere.faceOf(s.centroids[f]), f);
+  // The face areas of a geodesic sphere are nearly equal: the sum is the sphere's area.
+  double area = 0.0;
+  for (const auto& f : s.faces) area += 0.5 * (s.vertices[f[1]] - s.vertices[f[0]]).cross(s.vertices[f[2]] - s.vertices[f[0]]).norm();
+  EXPECT_NEAR(area, 4 * M_PI, 0.05 * 4 * M_PI) << "flat faces slightly under-cover the sphere";
+}
+
+TEST(ApproachSphere, DrawsFacesUniformlyOnALopsidedTree) {
+  // 20 faces get nodes: one face 1000 nodes, the others 50 each. Draws must spread evenly over
+  // the faces, not follow the node counts: after 20 * 40 draws every face was drawn 40 times
+  // (least-used preferred) -- allow +-2 for the random probes that miss the least used face.
+  ApproachSphere sphere(Eigen::Vector3d::Zero(), 10.0, 2);
+  const GeodesicSphere& g = sphere.sphere();
+  int id = 0;
+  for (int f = 0; f < 20; ++f)
+    for (int k = 0; k < (f == 0 ? 1000 : 50); ++k) sphere.file(id++, g.centroids[f * 16] * 2.0);
+  std::mt19937_64 rng(9);
+  std::vector<int> drawn(sphere.faceCount(), 0);
+  std::vector<bool> seen(id, false);
+  for (int k = 0; k < 20 * 40; ++k) {
+    const int node = sphere.draw(rng);
+    ASSERT_GE(node, 0);
+    EXPECT_FALSE(seen[node]) << "each node is drawn once";
+    seen[node] = true;
+    ++drawn[sphere.faceOf(g.centroids[(node < 1000 ? 0 : (node - 1000) / 50 + 1) * 16])];
+  }
+  for (int f = 0; f < 20; ++f) EXPECT_NEAR(drawn[f * 16], 40, 2) << "face " << f * 16;
+  // Nodes outside the radius are not filed.
+  EXPECT_EQ(sphere.file(id, Eigen::Vector3d(20, 0, 0)), -1);
+}
+
+TEST(MotionValidator, SweptRadiusBoundsEveryLinkMotion) {
+  const auto scene = loadScene(sourcePath("scenes/reference_can.yaml"));
+  CollisionWorld world(scene);
+  const JointGroup& g = scene->groupForHand("left");
+  MotionValidator v(world, g, 0.005);
+  const RobotModel& m = scene->robot->model;
+  std::mt19937_64 rng(2);
+  for (int trial = 0; trial < 200; ++trial) {
+    Eigen::VectorXd q0(g.size()), dq(g.size());
+    for (int k = 0; k < g.size(); ++k) {
+      const Joint& j = m.joints[g.joints[k]];
+      q0[k] = std::uniform_real_distribution<double>(j.lower, j.upper)(rng);
+      dq[k] = std::uniform_real_distribution<double>(-0.05, 0.05)(rng);
+    }
+    RobotState a, b;
+    a.q = v.fullConfiguration(q0);
+    b.q = v.fullConfiguration(q0 + dq);
+    updateKinematics(m, scene->X_WR, a);
+    updateKinematics(m, scene->X_WR, b);
+    double moved = 0.0;
+    for (std::size_t l = 0; l < m.links.size(); ++l)
+      for (const auto& s : m.links[l].collision) {
+        // Corners of the shape's bounds: points of the link geometry (or beyond it).
+        const Eigen::AlignedBox3d box = s.shape.localBounds();
+        for (int c = 0; c < 8; ++c) {
+          const Eigen::Vector3d p = s.pose * box.corner(static_cast<Eigen::AlignedBox3d::CornerType>(c));
+          moved = std::max(moved, (b.X_WL[l] * p - a.X_WL[l] * p).norm());
+        }
+      }
+    EXPECT_LE(moved, v.displacementBound(q0, q0 + dq) + 1e-12);
+  }
+}
+
+TEST(Approach, JacobianStepsReachAFreeSpaceTarget) {
+  const auto scene = loadScene(sourcePath("scenes/reference_can.yaml"));
+  CollisionWorld world(scene);
+  const HandSpec& hand = scene->robot->requireHand("left", "t");
+  const JointGroup& g = scene->groupForHand("left");
+  MotionValidator v(world, g, 0.005);
+  RobotState s;
+  s.q = scene->q_start;
+  updateKinematics(scene->robot->model, scene->X_WR, s);
+  // 8 cm up and 4 cm out, turned 15 degrees about world z: free space above the sideboard.
+  Eigen::Isometry3d X_WT = framePose(scene->robot->model, s, hand.gcp_frame);
+  X_WT.translation() += Eigen::Vector3d(-0.04, 0.0, 0.08);
+  X_WT.linear() = Eigen::AngleAxisd(15 * M_PI / 180, Eigen::Vector3d::UnitZ()) * X_WT.linear();
+  const ApproachResult r = approachTarget(v, hand.gcp_frame, g.gather(scene->q_start), X_WT);
+  ASSERT_EQ(r.status, ApproachStatus::Reached) << toString(r.status);
+  RobotState e;
+  e.q = v.fullConfiguration(r.path.back());
+  updateKinematics(scene->robot->model, scene->X_WR, e);
+  const Eigen::Isometry3d X = framePose(scene->robot->model, e, hand.gcp_frame);
+  // Within the stated tolerances, and in steps of at most 10 mm: at least 9 steps for 8.9 cm.
+  EXPECT_LT((X.translation() - X_WT.translation()).norm(), 0.0011);
+  EXPECT_GE(r.path.size(), 9u);
+}
+
+/// A cylinder (r 25 mm) placed in the open left hand at the start configuration, axis along
+/// the finger-joint axes, 20 mm beyond the GCP toward the fingertips.
+std::shared_ptr<Scene> cylinderInHand() {
+  auto scene = std::make_shared<Scene>(*loadScene(sourcePath("scenes/reference_can.yaml")));
+  const HandSpec& hand = scene->robot->requireHand("left", "t");
+  RobotState s;
+  s.q = scene->q_start;
+  updateKinematics(scene->robot->model, scene->X_WR, s);
+  const Eigen::Isometry3d X_WH = framePose(scene->robot->model, s, hand.base_link);
+  const Eigen::Isometry3d X_WG = framePose(scene->robot->model, s, hand.gcp_frame);
+  Eigen::Isometry3d X_WO = Eigen::Isometry3d::Identity();
+  Eigen::Matrix3d R;
+  R.col(2) = X_WH.linear().col(1);
+  R.col(0) = X_WH.linear().col(0);
+  R.col(1) = R.col(2).cross(R.col(0));
+  X_WO.linear() = R;
+  X_WO.translation() = X_WG.translation() + X_WH.linear().col(2) * 0.02;
+  scene->object.mesh = std::make_shared<TriangleMesh>(Shape::cylinder(0.025, 0.2).toMesh(48));
+  scene->object.sim_mesh = scene->object.mesh;
+  scene->object.com_O = Eigen::Vector3d::Zero();
+  scene->object.X_WO = X_WO;
+  scene->environment.clear();
+  return scene;
+}
+
+TEST(HandClosing, WrapsACylinderWithContactsFacingTheFingers) {
+  const auto scene = cylinderInHand();
+  CollisionWorld world(scene);
+  ASSERT_TRUE(world.check(scene->q_start).valid);
+  const HandSpec& hand = scene->robot->requireHand("left", "t");
+  const HandClosingResult r = closeHand(world, hand, scene->q_start);
+  EXPECT_GE(r.contacts.size(), 5u);
+  const Eigen::Vector3d axis = scene->object.X_WO.linear().col(2), centre = scene->object.X_WO.translation();
+  for (const auto& c : r.contacts) {
+    // On the surface (radius 25 mm, tessellation sag < 0.06 mm), normal radial and outward, and
+    // the finger on the outer side of the contact.
+    const Eigen::Vector3d radial = (c.p_W - centre) - axis * axis.dot(c.p_W - centre);
+    EXPECT_NEAR(radial.norm(), 0.025, 2e-4);
+    EXPECT_GT(c.n_W.dot(radial.normalized()), 0.99);
+    EXPECT_GE(c.distance, 0.0) << "closing never penetrates";
+    EXPECT_LE(c.distance, HandClosingOptions().contact_distance);
+  }
+  // The closed hand does not penetrate the object, the fingers or the palm.
+  EXPECT_TRUE(world.check(r.q).valid) << world.check(r.q).describe();
+  // And the grasp is force closure with the can's friction.
+  OwsCache cache;
+  const GraspEvaluator eval(*scene, {}, cache);
+  EXPECT_TRUE(eval.score(r.contacts).force_closure);
+}
+
+TEST(PathPruning, KeepsEndsAndOnlyValidEdges) {
+  // A 2D path around a square obstacle [0.4, 0.6]^2: pruning may cut corners but never across it.
+  auto blocked = [](const Eigen::VectorXd& p) { return p.x() > 0.4 && p.x() < 0.6 && p.y() > 0.4 && p.y() < 0.6; };
+  auto edge_valid = [&](const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
+    for (int k = 0; k <= 100; ++k)
+      if (blocked(a + (b - a) * (k / 100.0))) return false;
+    return true;
+  };
+  std::vector<Eigen::VectorXd> path;
+  for (int k = 0; k <= 20; ++k) path.push_back(Eigen::Vector2d(0.05 * k, 0.3));
+  for (int k = 1; k <= 20; ++k) path.push_back(Eigen::Vector2d(1.0, 0.3 + 0.035 * k));
+  for (int k = 1; k <= 20; ++k) path.push_back(Eigen::Vector2d(1.0 - 0.05 * k, 1.0));
+  std::mt19937_64 rng(1);
+  const auto pruned = prunePath(path, edge_valid, rng);
+  EXPECT_TRUE(pruned.front().isApprox(path.front()));
+  EXPECT_TRUE(pruned.back().isApprox(path.back()));
+  EXPECT_LT(pruned.size(), path.size());
+  EXPECT_LE(pathLength(pruned), pathLength(path));
+  for (std::size_t i = 1; i < pruned.size(); ++i) EXPECT_TRUE(edge_valid(pruned[i - 1], pruned[i]));
+}
+
+}  // namespace
+}  // namespace graspsim

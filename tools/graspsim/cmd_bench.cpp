@@ -1,0 +1,124 @@
+// graspsim bench --scene NAME|FILE [--runs N] [--timeout S] [--min-quality Q] [--hand H]
+//                [--seed S0] [--out runs.jsonl]
+// Runs Grasp-RRT with seeds S0, S0+1, ... and prints a table in the layout of the paper's
+// Table I (total, RRT, approach and scoring times; approach trajectories; grasp scores) with
+// the success rate and medians over the solved runs. One JSON object per run goes to --out
+// (or nowhere); a progress line goes to stderr when it is a terminal.
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "commands.h"
+#include "core/error.h"
+#include "planners/grasp_rrt.h"
+#include "scene/scene.h"
+
+namespace graspsim::cli {
+namespace {
+
+struct BenchOptions {
+  std::string scene, out, hand;
+  int runs = 50;
+  unsigned long long seed = 1;
+  double timeout = 10.0, min_quality = 0.0;
+};
+
+double median(std::vector<double> v) {
+  if (v.empty()) return NAN;
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+std::string resolveScene(const std::string& s) {
+  std::error_code ec;
+  if (std::filesystem::is_regular_file(s, ec)) return s;
+  const std::string guess = "scenes/" + s + ".yaml";
+  if (std::filesystem::is_regular_file(guess, ec)) return guess;
+  throw Error("--scene", "no scene file '" + s + "' (nor " + guess + ")");
+}
+
+int runBench(const BenchOptions& o) {
+  if (o.runs < 1) throw Error("--runs", "must be at least 1");
+  if (!(o.timeout > 0.0)) throw Error("--timeout", "must be positive");
+  if (!(o.min_quality >= 0.0)) throw Error("--min-quality", "must be >= 0");
+  const auto scene = loadScene(resolveScene(o.scene));
+  std::ofstream jsonl;
+  if (!o.out.empty()) {
+    jsonl.open(o.out);
+    if (!jsonl) throw Error(o.out, "cannot open for writing");
+  }
+  GraspRrtOptions rrt;
+  rrt.hand = o.hand;
+  rrt.timeout_s = o.timeout;
+  rrt.evaluation.min_quality = o.min_quality;
+  const bool tty = isatty(STDERR_FILENO);
+  std::vector<double> total, t_rrt, t_app, t_score, n_app, n_score, quality;
+  int solved = 0;
+  for (int r = 0; r < o.runs; ++r) {
+    const unsigned long long seed = o.seed + static_cast<unsigned long long>(r);
+    const Plan plan = planGraspRrt(scene, rrt, seed);
+    const PlanStats& s = plan.stats;
+    if (plan.success()) {
+      ++solved;
+      total.push_back(s.total_time_s);
+      t_rrt.push_back(s.rrt_time_s);
+      t_app.push_back(s.approach_time_s);
+      t_score.push_back(s.score_time_s);
+      n_app.push_back(static_cast<double>(s.approach_trajectories));
+      n_score.push_back(static_cast<double>(s.grasp_scores));
+      quality.push_back(plan.grasp.quality);
+    }
+    if (jsonl) {
+      jsonl << nlohmann::json{{"scene", scene->name},      {"planner", plan.planner},
+                              {"seed", seed},              {"status", plan.status},
+                              {"total_time_s", s.total_time_s}, {"rrt_time_s", s.rrt_time_s},
+                              {"approach_time_s", s.approach_time_s}, {"score_time_s", s.score_time_s},
+                              {"approach_trajectories", s.approach_trajectories}, {"grasp_scores", s.grasp_scores},
+                              {"nodes", s.nodes},          {"collision_checks", s.collision_checks},
+                              {"quality", plan.grasp.quality}, {"contacts", plan.grasp.contacts.size()},
+                              {"min_quality", o.min_quality}}
+                   .dump()
+            << '\n'
+            << std::flush;
+    }
+    if (tty)
+      std::cerr << "\r" << scene->name << ": run " << r + 1 << "/" << o.runs << ", solved " << solved << "   " << std::flush;
+  }
+  if (tty) std::cerr << '\n';
+  std::cout << std::fixed << std::setprecision(3);
+  std::cout << "Grasp-RRT on " << scene->name << " (hand " << (o.hand.empty() ? scene->task.hands.front() : o.hand)
+            << ", min quality " << o.min_quality << ", time-out " << o.timeout << " s, seeds " << o.seed << ".."
+            << o.seed + o.runs - 1 << ")\n";
+  std::cout << "solved " << solved << "/" << o.runs << "; medians over the solved runs:\n";
+  std::cout << "| total (s) | RRT (s) | approach (s) | scoring (s) | approach trajectories | grasp scores | quality |\n"
+               "|---|---|---|---|---|---|---|\n";
+  std::cout << "| " << median(total) << " | " << median(t_rrt) << " | " << median(t_app) << " | " << median(t_score)
+            << " | " << std::setprecision(1) << median(n_app) << " | " << median(n_score) << " | " << std::setprecision(4)
+            << median(quality) << " |\n";
+  return 0;
+}
+
+}  // namespace
+
+void addBenchCommand(CLI::App& root, int& exit_code) {
+  auto o = std::make_shared<BenchOptions>();
+  CLI::App* sub = root.add_subcommand("bench", "Repeated Grasp-RRT runs with a table in the layout of the paper's Table I");
+  sub->add_option("--scene", o->scene, "Scene name (scenes/NAME.yaml) or file")->required();
+  sub->add_option("--runs", o->runs, "Number of runs (seeds seed, seed+1, ...)")->capture_default_str();
+  sub->add_option("--seed", o->seed, "First seed")->capture_default_str();
+  sub->add_option("--timeout", o->timeout, "Time-out per run (s)")->capture_default_str();
+  sub->add_option("--min-quality", o->min_quality, "Minimum grasp quality (0: any force-closure grasp)")->capture_default_str();
+  sub->add_option("--hand", o->hand, "Hand (default: the scene task's)");
+  sub->add_option("--out", o->out, "Write one JSON object per run to this file");
+  sub->callback([o, &exit_code] { exit_code = runBench(*o); });
+}
+
+}  // namespace graspsim::cli
