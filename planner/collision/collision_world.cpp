@@ -483,6 +483,43 @@ CollisionReport CollisionWorld::check(const Eigen::VectorXd& q_full, const Check
   return rep;
 }
 
+CheckSubset CollisionWorld::subsetForGroup(const JointGroup& group) const {
+  const RobotModel& m = model();
+  // The group joints above each link: links with the same set keep their relative pose.
+  std::vector<std::vector<bool>> above(m.links.size(), std::vector<bool>(group.joints.size(), false));
+  for (std::size_t l = 0; l < m.links.size(); ++l)
+    for (std::size_t k = 0; k < group.joints.size(); ++k) above[l][k] = m.isAncestorJoint(group.joints[k], static_cast<int>(l));
+  CheckSubset subset;
+  for (int l : impl_->geometric_links) {
+    bool moves = false;
+    for (bool b : above[l]) moves = moves || b;
+    if (moves) subset.moving_links.push_back(l);
+  }
+  for (const auto& [a, b] : impl_->self_pairs)
+    if (above[a] != above[b]) subset.self_pairs.emplace_back(a, b);
+  return subset;
+}
+
+CollisionReport CollisionWorld::check(const Eigen::VectorXd& q_full, const CheckSubset& subset) {
+  const RobotModel& m = model();
+  ++check_count_;
+  for (int i = 0; i < m.nq(); ++i) {
+    const Joint& j = m.joints[m.q_joints[i]];
+    if (!std::isfinite(q_full[i])) return {false, CollisionKind::NotFinite, j.name, ""};
+    if (q_full[i] < j.lower || q_full[i] > j.upper) return {false, CollisionKind::JointLimit, j.name, ""};
+  }
+  setConfiguration(q_full);
+  Impl& im = *impl_;
+  for (int l : subset.moving_links)
+    for (const auto& o : im.obstacles)
+      if (im.linkVsObstacle(im.links[l], o)) return {false, CollisionKind::Environment, m.links[l].name, o.name};
+  for (int l : subset.moving_links)
+    if (im.linkVsObject(im.links[l])) return {false, CollisionKind::Object, m.links[l].name, scene_->object.name};
+  for (const auto& [a, b] : subset.self_pairs)
+    if (im.linkVsLink(im.links[a], im.links[b])) return {false, CollisionKind::Self, m.links[a].name, m.links[b].name};
+  return {};
+}
+
 bool CollisionWorld::isValid(const JointGroup& group, const Eigen::VectorXd& q_group) {
   Eigen::VectorXd q = state_.q;
   group.scatter(q_group, q);

@@ -47,6 +47,15 @@ struct CheckFilter {
   std::vector<int> links_ignoring_object;
 };
 
+/// The part of a full check whose answer can change when only a group's joints move: links the
+/// group moves (against the environment and the object) and link pairs whose relative pose
+/// the group changes. Built by CollisionWorld::subsetForGroup; valid only while the joints
+/// outside the group keep the values of a configuration that passed a full check.
+struct CheckSubset {
+  std::vector<int> moving_links;
+  std::vector<std::pair<int, int>> self_pairs;
+};
+
 /// The closest points between a robot link and the target object.
 struct LinkObjectProximity {
   int link = -1;
@@ -76,6 +85,9 @@ class CollisionWorld {
   /// Checks a full configuration (it becomes the current one): finite values, joint limits,
   /// robot vs environment, robot vs object, self-collision except the allowed pairs.
   CollisionReport check(const Eigen::VectorXd& q_full, const CheckFilter& filter = {});
+  /// check() restricted to what a group's motion can change (see CheckSubset).
+  CollisionReport check(const Eigen::VectorXd& q_full, const CheckSubset& subset);
+  CheckSubset subsetForGroup(const JointGroup& group) const;
   /// check() of the current configuration with the group's joints set to q_group.
   bool isValid(const JointGroup& group, const Eigen::VectorXd& q_group);
   /// Checks the straight segment q0 -> q1 (group coordinates) at points spaced at most

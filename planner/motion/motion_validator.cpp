@@ -35,8 +35,23 @@ Eigen::VectorXd sweptRadii(const RobotModel& model, const JointGroup& group) {
 
 MotionValidator::MotionValidator(CollisionWorld& world, const JointGroup& group, double resolution_m)
     : world_(world), group_(group), resolution_(resolution_m), radii_(sweptRadii(world.model(), group)),
-      base_(world.configuration()) {
+      base_(world.configuration()), subset_(world.subsetForGroup(group)) {
   if (!(resolution_m > 0.0)) throw Error("edge resolution", "must be positive");
+  const RobotModel& m = world.model();
+  corners_.resize(m.links.size());
+  for (std::size_t l = 0; l < m.links.size(); ++l)
+    for (const auto& s : m.links[l].collision) {
+      const Eigen::AlignedBox3d box = s.shape.localBounds();
+      for (int c = 0; c < 8; ++c) corners_[l].push_back(s.pose * box.corner(static_cast<Eigen::AlignedBox3d::CornerType>(c)));
+    }
+  moved_links_.resize(group.size());
+  below_.resize(group.size());
+  for (int k = 0; k < group.size(); ++k) {
+    for (std::size_t l = 0; l < m.links.size(); ++l)
+      if (!corners_[l].empty() && m.isAncestorJoint(group.joints[k], static_cast<int>(l))) moved_links_[k].push_back(static_cast<int>(l));
+    for (int j = 0; j < group.size(); ++j)
+      if (j != k && m.isAncestorJoint(group.joints[k], m.joints[group.joints[j]].child_link)) below_[k].push_back(j);
+  }
 }
 
 Eigen::VectorXd MotionValidator::fullConfiguration(const Eigen::VectorXd& q_group) const {
@@ -45,10 +60,34 @@ Eigen::VectorXd MotionValidator::fullConfiguration(const Eigen::VectorXd& q_grou
   return q;
 }
 
-bool MotionValidator::isValid(const Eigen::VectorXd& q_group) { return world_.check(fullConfiguration(q_group)).valid; }
+bool MotionValidator::isValid(const Eigen::VectorXd& q_group) { return world_.check(fullConfiguration(q_group), subset_).valid; }
 
 double MotionValidator::displacementBound(const Eigen::VectorXd& q0, const Eigen::VectorXd& q1) const {
-  return radii_.dot((q1 - q0).cwiseAbs());
+  const RobotModel& m = world_.model();
+  const Eigen::VectorXd dq = (q1 - q0).cwiseAbs();
+  RobotState s;
+  s.q = fullConfiguration(q0);
+  updateKinematics(m, world_.scene().X_WR, s);
+  double bound = 0.0;
+  for (int k = 0; k < group_.size(); ++k) {
+    if (dq[k] == 0.0) continue;
+    const Joint& j = m.joints[group_.joints[k]];
+    if (j.type == JointType::Prismatic) {
+      bound += dq[k];
+      continue;
+    }
+    // rho_k(q0): farthest shape corner from the joint axis.
+    const Eigen::Isometry3d X_WJ = s.X_WL[j.parent_link] * j.X_PJ;
+    const Eigen::Vector3d o = X_WJ.translation(), a = X_WJ.linear() * j.axis;
+    double rho = 0.0;
+    for (int l : moved_links_[k])
+      for (const auto& c : corners_[l]) rho = std::max(rho, (s.X_WL[l] * c - o).cross(a).squaredNorm());
+    rho = std::sqrt(rho);
+    // Growth of rho while the joints below move.
+    for (int b : below_[k]) rho += (m.joints[group_.joints[b]].type == JointType::Prismatic ? 1.0 : radii_[b]) * dq[b];
+    bound += rho * dq[k];
+  }
+  return bound;
 }
 
 int MotionValidator::edgeChecks(const Eigen::VectorXd& q0, const Eigen::VectorXd& q1) const {

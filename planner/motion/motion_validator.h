@@ -1,11 +1,17 @@
 #pragma once
 // MotionValidator: configuration and edge validity for one planning group, with edges checked
-// at a resolution stated in metres of robot motion. For every group joint i a radius r_i bounds
-// the distance from its axis to any point of the links it moves, in any configuration (the sum
-// of the joint offsets down the chain plus the largest shape extent, by the triangle
-// inequality). A move dq then displaces no robot point by more than sum_i r_i |dq_i|, so
-// checking an edge at ceil(that / resolution) evenly spaced points means no point of the robot
-// moves more than `resolution` between two checks.
+// at a resolution stated in metres of robot motion: no point of the robot moves more than
+// `resolution` between two checked configurations of an edge.
+//
+// The bound. Rotating joint k by dq_k moves a point at distance rho from its axis by at most
+// rho |dq_k|. At the edge's start q0, rho_k(q0) is the largest distance from joint k's axis to
+// a corner of the bounding boxes of the shapes it moves. During the edge the joints below k
+// move too, which can carry points farther from k's axis by at most R_j |dq_j| for each such
+// revolute joint j (|dq_j| for a prismatic one), with R_j a configuration-independent radius
+// (the chain of joint offsets down to the farthest shape, by the triangle inequality). So
+//   displacement <= sum_k |dq_k| (rho_k(q0) + sum_{j below k} R_j |dq_j|)   (revolute k),
+// plus |dq_k| for a prismatic k. Checking an edge at ceil(bound / resolution) evenly spaced
+// points keeps every step within the resolution.
 
 #include <Eigen/Core>
 #include <vector>
@@ -17,7 +23,8 @@ namespace graspsim {
 
 class MotionValidator {
  public:
-  /// `world` keeps the values of the joints outside the group (its current configuration).
+  /// `world` keeps the values of the joints outside the group (its current configuration, which
+  /// must be valid: configurations are then checked only for what the group's motion changes).
   MotionValidator(CollisionWorld& world, const JointGroup& group, double resolution_m);
 
   bool isValid(const Eigen::VectorXd& q_group);
@@ -40,8 +47,12 @@ class MotionValidator {
   CollisionWorld& world_;
   JointGroup group_;
   double resolution_;
-  Eigen::VectorXd radii_;
+  Eigen::VectorXd radii_;                        // R_k: configuration-independent swept radii
+  std::vector<std::vector<int>> moved_links_;    // per group joint: the links with geometry it moves
+  std::vector<std::vector<int>> below_;          // per group joint: the group joints below it
+  std::vector<std::vector<Eigen::Vector3d>> corners_;  // per link: shape bounding-box corners (link frame)
   Eigen::VectorXd base_;  // full configuration for the joints outside the group
+  CheckSubset subset_;    // what the group's motion can change
 };
 
 /// The per-joint radii described above, for a group of `model`.

@@ -34,7 +34,7 @@ struct GraspRrtOptions {
   double timeout_s = 10.0;           ///< wall clock; <= 0: none
   long max_iterations = 0;           ///< 0: unlimited
   double anytime_s = 0.0;            ///< > 0: keep searching this long and return the best grasp
-  double edge_resolution_m = 0.005;  ///< no robot point moves more than this between edge checks
+  double edge_resolution_m = 0.01;   ///< no robot point moves more than this between edge checks (validate: 2 mm)
   double extend_step = 0.1;          ///< rad: spacing of intermediate tree nodes on an extension
   double max_extend = 1.0;           ///< rad: longest extension toward one sample
   double sphere_radius = 0.6;        ///< m: nodes whose GCP lies within this of the object join the ApproachSphere
