@@ -1,6 +1,14 @@
 # graspsim::sim — replaying plans in Bullet dynamics, controllers, rendering.
+# Off-screen rendering (render/): OSMesa (llvmpipe) exports the GL entry points itself; PNG via libpng.
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+find_package(PNG REQUIRED)
 add_library(graspsim_sim SHARED
   control/retime.cpp
+  render/camera.cpp
+  render/draw_list.cpp
+  render/image.cpp
+  render/plan_overlays.cpp
+  render/renderer.cpp
 )
 add_library(graspsim::sim ALIAS graspsim_sim)
 set_target_properties(graspsim_sim PROPERTIES EXPORT_NAME sim OUTPUT_NAME graspsim_sim
@@ -9,6 +17,7 @@ target_include_directories(graspsim_sim PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/graspsim/sim>)
 target_link_libraries(graspsim_sim PUBLIC graspsim_planner Eigen3::Eigen PRIVATE PkgConfig::BULLET64)
+target_link_libraries(graspsim_sim PRIVATE PkgConfig::OSMESA PNG::PNG)
 
 install(TARGETS graspsim_sim EXPORT graspsimTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})

@@ -19,6 +19,12 @@ target_link_libraries(unit_tests PRIVATE graspsim::planner graspsim::sim GTest::
 target_compile_definitions(unit_tests PRIVATE GRASPSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(unit_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
+# Off-screen rendering (OSMesa): its own executable so it can be run alone (ctest -L render).
+add_executable(render_tests unit/render_test.cpp)
+target_link_libraries(render_tests PRIVATE graspsim::planner graspsim::sim GTest::gtest_main)
+target_compile_definitions(render_tests PRIVATE GRASPSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(render_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} PROPERTIES LABELS render DISCOVERY_TIMEOUT 60)
+
 add_executable(e2e_tests e2e/cli_test.cpp)
 target_link_libraries(e2e_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(e2e_tests PRIVATE GRASPSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GRASPSIM_EXE="$<TARGET_FILE:graspsim>")
@@ -29,7 +35,8 @@ gtest_discover_tests(e2e_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} PROPERTIE
 if(GRASPSIM_BUILD_BENCH)
   add_test(NAME bench_collision_smoke COMMAND bench_collision --benchmark_min_time=0.001 --benchmark_repetitions=1)
   add_test(NAME bench_wrench_space_smoke COMMAND bench_wrench_space --benchmark_min_time=0.001 --benchmark_repetitions=1)
-  set_tests_properties(bench_collision_smoke bench_wrench_space_smoke PROPERTIES LABELS bench)
+  add_test(NAME bench_render_smoke COMMAND bench_render --benchmark_min_time=0.001 --benchmark_repetitions=1)
+  set_tests_properties(bench_collision_smoke bench_wrench_space_smoke bench_render_smoke PROPERTIES LABELS bench)
 endif()
 
 # find_package(graspsim) from a downstream project: install into a scratch prefix, then

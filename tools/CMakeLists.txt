@@ -5,6 +5,7 @@ add_executable(graspsim
   graspsim/cmd_info.cpp
   graspsim/cmd_kinematics.cpp
   graspsim/cmd_check.cpp
+  graspsim/cmd_render.cpp
   graspsim/cmd_plan.cpp
   graspsim/cmd_validate.cpp
   graspsim/cmd_bench.cpp
@@ -21,4 +22,7 @@ if(GRASPSIM_BUILD_BENCH)
   target_compile_definitions(bench_collision PRIVATE GRASPSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_executable(bench_wrench_space bench/bench_wrench_space.cpp)
   target_link_libraries(bench_wrench_space PRIVATE graspsim::planner benchmark::benchmark benchmark::benchmark_main)
+  add_executable(bench_render bench/bench_render.cpp)
+  target_link_libraries(bench_render PRIVATE graspsim::planner graspsim::sim benchmark::benchmark)
+  target_compile_definitions(bench_render PRIVATE GRASPSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()

@@ -10,6 +10,7 @@ namespace graspsim::cli {
 void addInfoCommand(CLI::App& root, int& exit_code);
 void addKinematicsCommand(CLI::App& root, int& exit_code);
 void addCheckCommand(CLI::App& root, int& exit_code);
+void addRenderCommand(CLI::App& root, int& exit_code);
 void addPlanCommand(CLI::App& root, int& exit_code);
 void addValidateCommand(CLI::App& root, int& exit_code);
 void addBenchCommand(CLI::App& root, int& exit_code);

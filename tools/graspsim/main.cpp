@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   graspsim::cli::addInfoCommand(app, exit_code);
   graspsim::cli::addKinematicsCommand(app, exit_code);
   graspsim::cli::addCheckCommand(app, exit_code);
+  graspsim::cli::addRenderCommand(app, exit_code);
   graspsim::cli::addPlanCommand(app, exit_code);
   graspsim::cli::addValidateCommand(app, exit_code);
   graspsim::cli::addBenchCommand(app, exit_code);
