@@ -60,7 +60,7 @@ CliRun graspsim(const std::string& args) {
 std::string q(const std::string& s) { return "'" + s + "'"; }
 
 TEST(Cli, HelpForEverySubcommand) {
-  for (const char* sub : {"", "info", "kinematics", "check"}) {
+  for (const char* sub : {"", "info", "kinematics", "check", "plan", "validate", "bench", "quality", "render"}) {
     const CliRun r = graspsim(std::string(sub) + " --help");
     EXPECT_EQ(r.code, 0) << sub;
     EXPECT_NE(r.out.find("Usage"), std::string::npos) << sub;
@@ -124,6 +124,51 @@ TEST(Cli, CheckReportsValidAndTheFirstCollidingPair) {
   const auto j = nlohmann::json::parse(down.out);
   EXPECT_FALSE(j["valid"].get<bool>());
   EXPECT_EQ(j["pair"].size(), 2u);
+}
+
+TEST(Cli, QualityOfAContactFile) {
+  const auto dir = scratch();
+  // Six contacts at the face centres of a 10 cm cube, normals outward: force closure with friction.
+  std::ofstream(dir / "cube.json") << R"([{"p":[0.05,0,0],"n":[1,0,0]},{"p":[-0.05,0,0],"n":[-1,0,0]},
+    {"p":[0,0.05,0],"n":[0,1,0]},{"p":[0,-0.05,0],"n":[0,-1,0]},{"p":[0,0,0.05],"n":[0,0,1]},{"p":[0,0,-0.05],"n":[0,0,-1]}])";
+  std::ofstream(dir / "two.json") << R"([{"p":[0.05,0,0],"n":[1,0,0]},{"p":[-0.05,0,0],"n":[-1,0,0]}])";
+  const CliRun fc = graspsim("quality --contacts " + q((dir / "cube.json").string()) + " --mu 0.5 --json");
+  ASSERT_EQ(fc.code, 0) << fc.err;
+  const auto j = nlohmann::json::parse(fc.out);
+  EXPECT_TRUE(j["force_closure"].get<bool>());
+  EXPECT_GT(j["epsilon"].get<double>(), 0.0);
+  const CliRun two = graspsim("quality --contacts " + q((dir / "two.json").string()) + " --json");
+  EXPECT_EQ(two.code, 1);
+  EXPECT_FALSE(nlohmann::json::parse(two.out)["force_closure"].get<bool>());
+  EXPECT_EQ(nlohmann::json::parse(two.out)["epsilon"].get<double>(), 0.0);
+  const CliRun bad = graspsim("quality --contacts " + q((dir / "cube.json").string()) + " --mu -1");
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_EQ(bad.errLines(), 1) << bad.err;
+}
+
+TEST(Cli, PlanValidateAndRenderOnReferenceCan) {
+  const auto dir = scratch();
+  const std::string scene = q(src("scenes/reference_can.yaml"));
+  const std::string plan = q((dir / "plan.json").string());
+  const CliRun p = graspsim("plan " + scene + " --seed 1 --iterations 3000 --timeout 0 --save-search --out " + plan);
+  ASSERT_EQ(p.code, 0) << p.err;
+  const CliRun v = graspsim("validate " + scene + " " + plan + " --json");
+  EXPECT_EQ(v.code, 0) << v.out;
+  EXPECT_TRUE(nlohmann::json::parse(v.out)["valid"].get<bool>());
+  const CliRun r = graspsim("render " + scene + " --plan " + plan + " --overlay tree,approach,path,cones,sphere --out " +
+                            q((dir / "summary.png").string()));
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(std::filesystem::file_size(dir / "summary.png") > 1000);
+  // A plan of another arm's joints does not validate against this scene's robot names.
+  std::string text = slurp(dir / "plan.json");
+  text.replace(text.find("Shoulder_1_L"), 12, "Shoulder_9_L");
+  std::ofstream(dir / "bad_plan.json") << text;
+  const CliRun bad = graspsim("validate " + scene + " " + q((dir / "bad_plan.json").string()));
+  EXPECT_EQ(bad.code, 2) << bad.out << bad.err;
+  EXPECT_EQ(bad.errLines(), 1) << bad.err;
+  // No time-out and no iteration budget is refused rather than run forever.
+  const CliRun unbounded = graspsim("plan " + scene + " --timeout 0");
+  EXPECT_EQ(unbounded.code, 2);
 }
 
 TEST(Cli, BadInputGivesOneLineAndExitCode2) {
