@@ -453,8 +453,9 @@ void CollisionWorld::setConfiguration(const Eigen::VectorXd& q_full) {
   updatePoses();
 }
 
-CollisionReport CollisionWorld::check(const Eigen::VectorXd& q_full, const CheckFilter& filter) {
-  CollisionReport rep;
+CollisionReport CollisionWorld::checkParts(const Eigen::VectorXd& q_full, const std::vector<int>* env_links,
+                                           const std::vector<int>* object_links, const std::vector<int>* ignore_object,
+                                           const std::vector<std::pair<int, int>>* self_pairs) {
   const RobotModel& m = model();
   ++check_count_;
   for (int i = 0; i < m.nq(); ++i) {
@@ -464,23 +465,25 @@ CollisionReport CollisionWorld::check(const Eigen::VectorXd& q_full, const Check
   }
   setConfiguration(q_full);
   Impl& im = *impl_;
-  if (filter.environment) {
-    for (int l : im.geometric_links)
+  if (env_links)
+    for (int l : *env_links)
       for (const auto& o : im.obstacles)
         if (im.linkVsObstacle(im.links[l], o)) return {false, CollisionKind::Environment, m.links[l].name, o.name};
-  }
-  if (filter.object) {
-    for (int l : im.geometric_links) {
-      if (std::find(filter.links_ignoring_object.begin(), filter.links_ignoring_object.end(), l) != filter.links_ignoring_object.end())
-        continue;
+  if (object_links)
+    for (int l : *object_links) {
+      if (ignore_object && std::find(ignore_object->begin(), ignore_object->end(), l) != ignore_object->end()) continue;
       if (im.linkVsObject(im.links[l])) return {false, CollisionKind::Object, m.links[l].name, scene_->object.name};
     }
-  }
-  if (filter.self) {
-    for (const auto& [a, b] : im.self_pairs)
+  if (self_pairs)
+    for (const auto& [a, b] : *self_pairs)
       if (im.linkVsLink(im.links[a], im.links[b])) return {false, CollisionKind::Self, m.links[a].name, m.links[b].name};
-  }
-  return rep;
+  return {};
+}
+
+CollisionReport CollisionWorld::check(const Eigen::VectorXd& q_full, const CheckFilter& filter) {
+  const Impl& im = *impl_;
+  return checkParts(q_full, filter.environment ? &im.geometric_links : nullptr, filter.object ? &im.geometric_links : nullptr,
+                    &filter.links_ignoring_object, filter.self ? &im.self_pairs : nullptr);
 }
 
 CheckSubset CollisionWorld::subsetForGroup(const JointGroup& group) const {
@@ -501,23 +504,7 @@ CheckSubset CollisionWorld::subsetForGroup(const JointGroup& group) const {
 }
 
 CollisionReport CollisionWorld::check(const Eigen::VectorXd& q_full, const CheckSubset& subset) {
-  const RobotModel& m = model();
-  ++check_count_;
-  for (int i = 0; i < m.nq(); ++i) {
-    const Joint& j = m.joints[m.q_joints[i]];
-    if (!std::isfinite(q_full[i])) return {false, CollisionKind::NotFinite, j.name, ""};
-    if (q_full[i] < j.lower || q_full[i] > j.upper) return {false, CollisionKind::JointLimit, j.name, ""};
-  }
-  setConfiguration(q_full);
-  Impl& im = *impl_;
-  for (int l : subset.moving_links)
-    for (const auto& o : im.obstacles)
-      if (im.linkVsObstacle(im.links[l], o)) return {false, CollisionKind::Environment, m.links[l].name, o.name};
-  for (int l : subset.moving_links)
-    if (im.linkVsObject(im.links[l])) return {false, CollisionKind::Object, m.links[l].name, scene_->object.name};
-  for (const auto& [a, b] : subset.self_pairs)
-    if (im.linkVsLink(im.links[a], im.links[b])) return {false, CollisionKind::Self, m.links[a].name, m.links[b].name};
-  return {};
+  return checkParts(q_full, &subset.moving_links, &subset.moving_links, nullptr, &subset.self_pairs);
 }
 
 bool CollisionWorld::isValid(const JointGroup& group, const Eigen::VectorXd& q_group) {

@@ -128,6 +128,10 @@ class CollisionWorld {
   long check_count_ = 0;
   std::unique_ptr<Impl> impl_;
   void updatePoses();
+  /// Limits, then the listed link tests (nullptr: skip that kind), first collision wins.
+  CollisionReport checkParts(const Eigen::VectorXd& q_full, const std::vector<int>* env_links,
+                             const std::vector<int>* object_links, const std::vector<int>* ignore_object,
+                             const std::vector<std::pair<int, int>>* self_pairs);
 };
 
 }  // namespace graspsim
