@@ -4,6 +4,11 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 find_package(PNG REQUIRED)
 add_library(graspsim_sim SHARED
   control/retime.cpp
+  control/cartesian.cpp
+  dynamics/mass_properties.cpp
+  dynamics/convex_decomposition.cpp
+  dynamics/simulation.cpp
+  dynamics/lift_test.cpp
   render/camera.cpp
   render/draw_list.cpp
   render/image.cpp
@@ -16,7 +21,7 @@ set_target_properties(graspsim_sim PROPERTIES EXPORT_NAME sim OUTPUT_NAME grasps
 target_include_directories(graspsim_sim PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/graspsim/sim>)
-target_link_libraries(graspsim_sim PUBLIC graspsim_planner Eigen3::Eigen PRIVATE PkgConfig::BULLET64)
+target_link_libraries(graspsim_sim PUBLIC graspsim_planner Eigen3::Eigen PRIVATE PkgConfig::BULLET64 nlohmann_json::nlohmann_json)
 target_link_libraries(graspsim_sim PRIVATE PkgConfig::OSMESA PNG::PNG)
 
 install(TARGETS graspsim_sim EXPORT graspsimTargets

@@ -25,6 +25,17 @@ target_link_libraries(render_tests PRIVATE graspsim::planner graspsim::sim GTest
 target_compile_definitions(render_tests PRIVATE GRASPSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(render_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} PROPERTIES LABELS render DISCOVERY_TIMEOUT 60)
 
+# Physics validation (Bullet dynamics): its own executable, label physics (ctest -L physics).
+add_executable(physics_tests
+  physics/basic_physics_test.cpp
+  physics/decomposition_test.cpp
+  physics/tracking_test.cpp
+  physics/lift_test.cpp
+)
+target_link_libraries(physics_tests PRIVATE graspsim::planner graspsim::sim GTest::gtest_main)
+target_compile_definitions(physics_tests PRIVATE GRASPSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(physics_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} PROPERTIES LABELS physics DISCOVERY_TIMEOUT 60)
+
 add_executable(e2e_tests e2e/cli_test.cpp)
 target_link_libraries(e2e_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(e2e_tests PRIVATE GRASPSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GRASPSIM_EXE="$<TARGET_FILE:graspsim>")
@@ -36,7 +47,8 @@ if(GRASPSIM_BUILD_BENCH)
   add_test(NAME bench_collision_smoke COMMAND bench_collision --benchmark_min_time=0.001 --benchmark_repetitions=1)
   add_test(NAME bench_wrench_space_smoke COMMAND bench_wrench_space --benchmark_min_time=0.001 --benchmark_repetitions=1)
   add_test(NAME bench_render_smoke COMMAND bench_render --benchmark_min_time=0.001 --benchmark_repetitions=1)
-  set_tests_properties(bench_collision_smoke bench_wrench_space_smoke bench_render_smoke PROPERTIES LABELS bench)
+  add_test(NAME bench_sim_smoke COMMAND bench_sim --benchmark_min_time=0.001 --benchmark_repetitions=1)
+  set_tests_properties(bench_collision_smoke bench_wrench_space_smoke bench_render_smoke bench_sim_smoke PROPERTIES LABELS bench)
 endif()
 
 # find_package(graspsim) from a downstream project: install into a scratch prefix, then

@@ -10,6 +10,7 @@ add_executable(graspsim
   graspsim/cmd_validate.cpp
   graspsim/cmd_bench.cpp
   graspsim/cmd_quality.cpp
+  graspsim/cmd_simulate.cpp
 )
 target_compile_definitions(graspsim PRIVATE GRASPSIM_VERSION="${PROJECT_VERSION}")
 target_link_libraries(graspsim PRIVATE graspsim::planner graspsim::sim CLI11::CLI11 nlohmann_json::nlohmann_json)
@@ -25,4 +26,7 @@ if(GRASPSIM_BUILD_BENCH)
   add_executable(bench_render bench/bench_render.cpp)
   target_link_libraries(bench_render PRIVATE graspsim::planner graspsim::sim benchmark::benchmark)
   target_compile_definitions(bench_render PRIVATE GRASPSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_executable(bench_sim bench/bench_sim.cpp)
+  target_link_libraries(bench_sim PRIVATE graspsim::planner graspsim::sim benchmark::benchmark)
+  target_compile_definitions(bench_sim PRIVATE GRASPSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()

@@ -15,5 +15,6 @@ void addPlanCommand(CLI::App& root, int& exit_code);
 void addValidateCommand(CLI::App& root, int& exit_code);
 void addBenchCommand(CLI::App& root, int& exit_code);
 void addQualityCommand(CLI::App& root, int& exit_code);
+void addSimulateCommand(CLI::App& root, int& exit_code);
 
 }  // namespace graspsim::cli

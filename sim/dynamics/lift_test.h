@@ -1,0 +1,120 @@
+#pragma once
+// The grasp-and-lift test: replay a plan on the dynamic robot and see whether the grasp holds
+// the object by contact and friction alone (no welds, attach constraints or kinematic objects).
+//
+// Phases (times in LiftVerdict::phases):
+//  1. approach — every arm tracks its plan's pruned path, retimed by retimePath within the
+//     joints' velocity limits (model: 1 rad/s) and `max_acceleration` (10 rad/s^2, the model
+//     facts); fingers hold the open preshape.
+//  2. close    — every finger joint's target moves from its open value to the planned closed
+//     value plus `squeeze_margin` (in its closing direction) at the joint's velocity limit; the
+//     motor effort is `grip_torque`. Once a finger stalls on the object its motor saturates and
+//     presses with exactly grip_torque: the grip force is grip_torque divided by the lever arm
+//     from the joint axis to the contact (about 0.02-0.06 m on the ARMAR-III fingers, so 0.5 N m
+//     gives ~8-25 N per joint); LiftVerdict::grip_force_n reports the measured sum of normal
+//     forces hand -> object during the hold (the spray bottle's five-finger grasp: 56 N, against
+//     a 2.9 N weight at μ = 0.6).
+//  3. settle   — `settle_time` with everything held.
+//  4. lift     — the hands' GCPs move up along world z by the scene's lift height with a
+//     trapezoidal speed profile (<= `lift_speed` = 0.1 m/s) through the arm Jacobian (damped
+//     least squares on the union of the plan's groups, orientation held; position-controlled
+//     joints). Both hands together for bimanual plans.
+//  5. hold     — `hold_time` (3 s) with the arm still.
+//  6. shake    — optional: the hands oscillate along world x, y, then z.
+//
+// Verdict (issue 7): held iff the object rose by >= 90 % of the lift height and, during the
+// hold (and the shake), its pose relative to the first hand's base link moved < 2 cm and
+// turned < 10 deg. Deterministic: the same scene, plan and options give the same verdict and
+// the same final object pose (fresh Bullet world per run, no randomness).
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "dynamics/simulation.h"
+#include "plan/plan.h"
+#include "scene/scene.h"
+
+namespace graspsim {
+
+/// Deliberately broken grasps, for the negative physics tests.
+enum class HandMutation {
+  None,       ///< the plan as it is
+  Open,       ///< fingers stay at their open values
+  OneFinger,  ///< only finger `LiftTestOptions::active_finger` closes; the others are limp (no motor)
+};
+
+struct LiftTestOptions {
+  SimOptions sim;
+  bool lock_unused_joints = true;   ///< joints outside the plan's groups and hands are locked
+  double max_acceleration = 10.0;   ///< rad/s^2 (or m/s^2) for retiming; the URDF has none
+  double arm_kp = 0.2;              ///< motor position gain (fraction of the error per step)
+  double grip_torque = 0.5;         ///< N m per finger joint (capped at the joint's effort)
+  double squeeze_margin = 0.3;      ///< rad past the planned closed value
+  double settle_time = 0.5;         ///< s
+  double lift_speed = 0.1;          ///< m/s, the issue's upper bound
+  double lift_acceleration = 0.5;   ///< m/s^2
+  double hold_time = 3.0;           ///< s
+  bool shake = false;
+  double shake_amplitude = 0.015;   ///< m
+  double shake_frequency = 1.5;     ///< Hz (peak speed 0.14 m/s, peak acceleration 1.3 m/s^2)
+  int shake_cycles = 2;             ///< per axis
+  /// The hand preshape the plan was made with (the fingers' open values during the approach):
+  /// "" = the hand's first preshape, the planner's default. Plans do not record it (yet).
+  std::string preshape;
+  HandMutation mutation = HandMutation::None;
+  int active_finger = 0;            ///< index into the hand's fingers, for OneFinger
+  double record_interval = 0.0;     ///< s between recorded frames (0: none)
+  /// Called after every step with the simulation and the phase name (diagnostics, rendering).
+  std::function<void(const Simulation&, const std::string&)> observer;
+  // Verdict thresholds (issue 7).
+  double min_rise_fraction = 0.9;
+  double max_slip = 0.02;           ///< m
+  double max_rotation_deg = 10.0;
+};
+
+/// A recorded instant, for rendering a replay.
+struct LiftFrame {
+  double t = 0.0;
+  std::string phase;
+  Eigen::VectorXd q;                ///< full measured configuration
+  Eigen::Isometry3d X_WO = Eigen::Isometry3d::Identity();
+  std::vector<Eigen::Isometry3d> X_W_bodies;  ///< dynamic environment bodies, scene order
+};
+
+struct LiftVerdict {
+  bool held = false;
+  std::string reason;         ///< "held", or why not ("object rose 0.001 m of 0.100 m", ...)
+  std::string status = "ok";  ///< SimStatus of the run
+  double rise_m = 0.0;        ///< object rise from the lift start to the end
+  double slip_m = 0.0;        ///< max displacement relative to the hand during hold (+ shake)
+  double rotation_deg = 0.0;  ///< max rotation relative to the hand during hold (+ shake)
+  std::optional<double> drop_time_s;  ///< s after the lift start when the slip first exceeded max_slip
+  double max_penetration_m = 0.0;
+  double tracking_error_rad = 0.0;    ///< max |commanded - measured| of the arm joints, approach and lift
+  double grip_force_n = 0.0;          ///< mean sum of hand -> object normal forces during the hold
+  int hand_contacts = 0;              ///< hand-object contact points after settling
+  double sim_time_s = 0.0;
+  double wall_time_s = 0.0;
+  std::vector<std::pair<std::string, double>> phases;  ///< phase name -> start time (s)
+  Eigen::Isometry3d final_object_pose = Eigen::Isometry3d::Identity();
+  std::vector<LiftFrame> frames;
+};
+
+/// Checks that a plan can be replayed in this scene; throws Error naming `where` (the plan
+/// file) and the field: a plan for another scene, status not "success", unknown hands or
+/// joints, waypoints of the wrong width or outside the limits, a path that does not start at
+/// the scene's start configuration, finger values for joints that are not fingers of the hand.
+void validatePlanForScene(const Scene& scene, const Plan& plan, const std::string& where);
+
+/// Runs the lift test (validates first, so it throws Error on bad input like the above).
+LiftVerdict runLiftTest(const Scene& scene, const Plan& plan, const LiftTestOptions& options = {},
+                        const std::string& where = "plan");
+
+/// The verdict as a JSON object (the issue's keys first; drop_time_s is null when nothing dropped).
+std::string verdictToJson(const LiftVerdict& verdict, bool include_frames = false);
+
+}  // namespace graspsim

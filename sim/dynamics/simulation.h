@@ -1,0 +1,168 @@
+#pragma once
+// Simulation: a Bullet btMultiBodyDynamicsWorld built from a Scene — the robot as a fixed-base
+// btMultiBody from the same RobotModel the planner uses, the environment as static bodies (or
+// free ones where the scene says `dynamic`), and the target object as a free rigid body. It
+// owns the Bullet world; nothing else sees a Bullet type.
+//
+// World frame W = the scene's world (z up, SI units). Joint values use the model's q order.
+//
+// Modelling decisions (argued here once; the numbers are SimOptions defaults):
+//  * Fixed time step 1 ms with 50 sequential-impulse iterations. The stack notes measured
+//    finger grasps with this combination: hold slip 0.1-0.35 mm where 1/240 s gave 1.4-2.7 mm,
+//    and 100 iterations at 1/240 s were not better. 1 kHz also resolves the fingers' 0.5 kg
+//    links against 60-120 N m arm motors without stiffness trouble. No substeps.
+//  * Double-precision Bullet (PkgConfig::BULLET64), damping 0 on the multibody (Bullet's
+//    default is 0.04), no deactivation (canSleep false, DISABLE_DEACTIVATION on every free
+//    body), restitution 0. No process-wide Bullet global is changed: two Simulations in one
+//    process do not influence each other.
+//  * Links joined by fixed joints are merged into one rigid multibody link (masses, centres and
+//    inertias combined, then diagonalised); movable joints outside `SimOptions::active_joints`
+//    are locked the same way at their initial value. Every movable link must end up with mass
+//    > 0 and inertia > 0 (a massless btMultiBody link silently does not move).
+//  * Joint limits are btMultiBodyJointLimitConstraints; actuators are btMultiBodyJointMotors,
+//    whose bound is an impulse per step: maxImpulse = effort * dt (recomputed from the effort
+//    in N m or N, so the effort means the same at any dt). A joint with effort 0 is limp.
+//  * Friction: Bullet multiplies the two coefficients of a contact. Robot links get
+//    `robot_friction` = 1, so a hand-object contact has exactly the object's scene μ (the
+//    planner's μ); object-environment contacts get μ_object · μ_body.
+//  * The target object's collision shape is a compound of convex pieces of its sim_mesh
+//    (convex_decomposition.h) so that hollow objects stay hollow; its mass is the scene's,
+//    its inertia that of the mesh solid at uniform density, about the scene's centre of mass.
+//  * Robot self-collision is off: the planner guarantees a collision-free path, the hand's
+//    allowed pairs overlap by construction, and finger-finger contact would make a closing
+//    hand jam rather than grasp.
+//  * Numerical trouble (a non-finite value or a body faster than `max_speed`) stops the
+//    simulation and becomes SimStatus, never an exception.
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "dynamics/convex_decomposition.h"
+#include "robot/kinematics.h"
+#include "robot/robot_model.h"
+#include "scene/scene.h"
+
+namespace graspsim {
+
+struct SimOptions {
+  double time_step = 1e-3;       ///< s, fixed (see the file comment)
+  int solver_iterations = 50;    ///< sequential-impulse iterations per step
+  double gravity = 9.81;         ///< m/s^2, along -z of the world
+  double robot_friction = 1.0;   ///< μ of every robot link (product rule: contact μ = μ_other)
+  double hull_margin = 5e-4;     ///< m, Bullet margin of object hulls (the hulls are shrunk by it first)
+  double max_speed = 50.0;            ///< m/s of a free body; faster means the simulation blew up
+  double max_angular_speed = 1000.0;  ///< rad/s (or m/s for prismatic joints) of a joint or a body's spin; a limp
+                                      ///< finger whipping against its limit reaches ~60 rad/s, a blow-up 1e4+
+  /// Movable joints (q indices) the multibody keeps free; the others are locked at their
+  /// initial value. Empty: all movable joints are free.
+  std::vector<int> active_joints;
+  /// Initial configuration (model.nq() values); empty: the scene's q_start.
+  Eigen::VectorXd q_initial;
+  ConvexDecompositionOptions decomposition;
+};
+
+/// Outcome of the simulation so far.
+enum class SimStatus {
+  Ok,
+  NonFinite,  ///< a joint value or a body pose became NaN or infinite
+  Exploded,   ///< a body or joint moved faster than SimOptions::max_speed / max_angular_speed
+};
+
+/// "ok", "non-finite state", "exploded".
+const char* toString(SimStatus status);
+
+/// A contact touching the target object, as Bullet resolved it in the last step.
+struct ObjectContact {
+  int link = -1;        ///< robot link index (the first link of a merged group), or -1
+  std::string body;     ///< environment body name, "" for robot links
+  Eigen::Vector3d p_W = Eigen::Vector3d::Zero();  ///< on the object surface, world
+  Eigen::Vector3d n_W = Eigen::Vector3d::Zero();  ///< object's outward normal, world (unit)
+  double depth = 0.0;   ///< m, penetration (> 0) or gap (< 0)
+  double normal_force = 0.0;  ///< N, impulse of the last step / dt
+};
+
+/// Joint positions and velocities and free-body states: enough to restart a simulation.
+struct SimState {
+  double time = 0.0;
+  Eigen::VectorXd q, qdot;                      ///< full configuration (locked joints included)
+  std::vector<Eigen::Isometry3d> X_W_free;      ///< object first, then the dynamic bodies
+  std::vector<Eigen::Matrix<double, 6, 1>> V_W_free;  ///< [v; w] of each free body, world
+};
+
+/// Counters and running extremes, for verdicts and benchmarks.
+struct SimStats {
+  long steps = 0;
+  double max_penetration = 0.0;  ///< m, deepest contact of any pair seen in any step
+  int object_pieces = 0;         ///< convex pieces of the object's compound shape
+  int multibody_links = 0;       ///< links of the btMultiBody after merging and locking
+};
+
+class Simulation {
+ public:
+  /// Builds the world. `model` must be the scene's robot model (scene.robot->model); both are
+  /// read during construction only. Throws Error for input the simulator cannot model (a
+  /// movable link without mass, an object mesh without volume, a size mismatch).
+  Simulation(const Scene& scene, const RobotModel& model, const SimOptions& options = {});
+  ~Simulation();
+  Simulation(const Simulation&) = delete;
+  Simulation& operator=(const Simulation&) = delete;
+
+  /// Actuates joint q_index: a motor drives it toward position q (rad or m) at velocity qdot,
+  /// with at most `max_effort` (N m or N; the impulse bound is max_effort * dt). kp is the
+  /// fraction of the position error corrected per step (Bullet's motor, see file comment).
+  /// Locked joints ignore this; effort 0 makes the joint limp. Stays in force until changed.
+  void setJointTarget(int q_index, double q, double qdot, double max_effort, double kp = 0.2);
+  /// Limp joint: no motor at all (only its limits act).
+  void setJointLimp(int q_index);
+
+  /// One fixed step: apply the joint targets, step Bullet, check for bad values, record
+  /// statistics. Returns the status; once it is not Ok further calls do nothing.
+  SimStatus step();
+  SimStatus status() const;
+  /// Simulated time since construction (s).
+  double time() const;
+  double timeStep() const;
+
+  /// Measured joint positions / velocities, full q order (locked joints at their fixed values).
+  Eigen::VectorXd jointPositions() const;
+  Eigen::VectorXd jointVelocities() const;
+  /// True if the joint is free in the multibody (not locked).
+  bool isActive(int q_index) const;
+  /// Link poses of the measured configuration (forward kinematics of the model at
+  /// jointPositions(); the multibody uses reduced coordinates, so this is where Bullet has them).
+  RobotState robotState() const;
+  /// World pose of a model frame (link or named frame, e.g. a GCP) at the measured configuration.
+  Eigen::Isometry3d framePose(int frame) const;
+  /// Pose of the target object frame (the frame of Scene::object.X_WO) in world.
+  Eigen::Isometry3d objectPose() const;
+  /// Linear and angular velocity of the object's centre of mass, world.
+  Eigen::Matrix<double, 6, 1> objectVelocity() const;
+  /// Pose of a dynamic environment body by its scene index (throws Error if it is not dynamic).
+  Eigen::Isometry3d bodyPose(int body_index) const;
+  /// Contacts of the object with anything, after the last step.
+  std::vector<ObjectContact> objectContacts() const;
+
+  /// Sets the configuration of the free joints and zeroes all joint velocities (teleport; meant
+  /// for set-up, before contacts form).
+  void setConfiguration(const Eigen::VectorXd& q_full);
+  /// Snapshot and restore. Restoring drops Bullet's contact caches, so a restored run matches an
+  /// uninterrupted one only approximately (warm-starting differs), not bit for bit.
+  SimState saveState() const;
+  void restoreState(const SimState& state);
+
+  const SimStats& stats() const;
+  /// Self-check of the multibody against the model: the largest distance (m) between a
+  /// multibody link's centre of mass as Bullet places it and where the model's forward
+  /// kinematics at jointPositions() puts it. ~1e-15 when the conversion is right.
+  double kinematicsMismatch() const;
+
+  struct Impl;
+
+ private:
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace graspsim

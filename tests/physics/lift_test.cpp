@@ -1,0 +1,183 @@
+// The grasp-and-lift test: a planned grasp holds by contact and friction alone; broken
+// versions of it (hand left open, one finger with the others limp, an object 20x heavier than
+// the grip can carry) drop; the same plan gives the same verdict and final pose; bad plans are
+// rejected with the file and field named.
+//
+// Plans: tests/physics/data/compare_free.plan.json was written by the Grasp-RRT planner
+// (`graspsim plan scenes/compare_free.yaml --seed 1`, raw path replaced by the pruned one). A
+// kitchen_drawer_cup plan is taken from $GRASPSIM_DRAWER_CUP_PLAN or
+// tests/physics/data/kitchen_drawer_cup.plan.json when one exists (the planner has not yet
+// found one within its budget; see the issue note), else that test is skipped.
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+
+#include "core/error.h"
+#include "dynamics/lift_test.h"
+#include "physics_util.h"
+
+namespace graspsim {
+namespace {
+
+struct Fixture {
+  std::shared_ptr<const Scene> scene;
+  Plan plan;
+};
+
+const Fixture& sprayBottle() {
+  static const Fixture f{loadScene(test::sourcePath("scenes/compare_free.yaml")),
+                         loadPlan(test::sourcePath("tests/physics/data/compare_free.plan.json"))};
+  return f;
+}
+
+/// The unmodified replay, run once and shared by the tests that look at it.
+const LiftVerdict& heldRun() {
+  static const LiftVerdict v = runLiftTest(*sprayBottle().scene, sprayBottle().plan);
+  return v;
+}
+
+/// Negative cases need no 3 s hold: a dropped object never rose.
+LiftTestOptions shortHold() {
+  LiftTestOptions o;
+  o.hold_time = 1.0;
+  return o;
+}
+
+// The planned grasp of the 0.3 kg spray bottle (5 contacts, thumb against four fingers). The
+// grip: 0.5 N m per finger joint gives ~56 N of normal force in total (measured), against the
+// 2.9 N weight and μ = 0.6 — an order of magnitude of reserve, so the issue's thresholds (90 %
+// rise, < 2 cm slip, < 10 deg turn) are met with room: measured rise 0.0995 m, slip 2 mm, 0.7 deg.
+TEST(LiftTest, PlannedGraspHolds) {
+  const LiftVerdict& v = heldRun();
+  RecordProperty("verdict", verdictToJson(v));
+  EXPECT_EQ(v.status, "ok");
+  EXPECT_TRUE(v.held) << v.reason;
+  EXPECT_GE(v.rise_m, 0.9 * sprayBottle().scene->task.lift_height);
+  EXPECT_LT(v.slip_m, 0.02);
+  EXPECT_LT(v.rotation_deg, 10.0);
+  EXPECT_FALSE(v.drop_time_s.has_value());
+  EXPECT_GT(v.grip_force_n, 0.3 * 9.81);  // the fingers carry the weight, not the table
+  EXPECT_GE(v.hand_contacts, 3);
+  // Contacts are resolved, not buried: 2 mm would be a deep, visible interpenetration.
+  EXPECT_LT(v.max_penetration_m, 0.002);
+  // Joint tracking during approach and lift (the tracking suite argues the bound).
+  EXPECT_LT(v.tracking_error_rad, 0.005);
+  const std::vector<std::string> phases = {"approach", "close", "settle", "lift", "hold"};
+  ASSERT_EQ(v.phases.size(), phases.size());
+  for (std::size_t i = 0; i < phases.size(); ++i) EXPECT_EQ(v.phases[i].first, phases[i]);
+}
+
+// Determinism: a fresh world, the same plan, the same final object pose to the last bit.
+TEST(LiftTest, SamePlanSameVerdictAndPose) {
+  const LiftVerdict again = runLiftTest(*sprayBottle().scene, sprayBottle().plan);
+  EXPECT_EQ(again.held, heldRun().held);
+  EXPECT_EQ(again.final_object_pose.matrix(), heldRun().final_object_pose.matrix());
+  EXPECT_EQ(again.slip_m, heldRun().slip_m);
+}
+
+// The hand never closes: the object stays on the table (rise ~0 against 0.1 m).
+TEST(LiftTest, OpenHandDrops) {
+  LiftTestOptions o = shortHold();
+  o.mutation = HandMutation::Open;
+  const LiftVerdict v = runLiftTest(*sprayBottle().scene, sprayBottle().plan, o);
+  EXPECT_FALSE(v.held);
+  EXPECT_LT(v.rise_m, 0.02);
+  EXPECT_TRUE(v.drop_time_s.has_value());
+}
+
+// One finger closes, the others are limp (no motor: the stack notes found that a finger held
+// stiffly open can pinch the object against it). Index alone, and the thumb alone.
+TEST(LiftTest, OneFingerDrops) {
+  for (int finger : {0, 1}) {
+    LiftTestOptions o = shortHold();
+    o.mutation = HandMutation::OneFinger;
+    o.active_finger = finger;
+    const LiftVerdict v = runLiftTest(*sprayBottle().scene, sprayBottle().plan, o);
+    EXPECT_FALSE(v.held) << "finger " << finger << ": " << v.reason;
+    EXPECT_LT(v.rise_m, 0.05) << "finger " << finger;
+    EXPECT_EQ(v.status, "ok") << "finger " << finger;
+  }
+}
+
+// 20 x heavier (6 kg, 59 N): the 56 N of squeeze give at most 2 * 0.6 * ~28 N = 34 N of
+// friction on the two opposing sides, less than the weight, so the bottle must slide out.
+TEST(LiftTest, TwentyTimesHeavierDrops) {
+  Scene heavy = *sprayBottle().scene;
+  heavy.object.mass *= 20.0;
+  const LiftVerdict v = runLiftTest(heavy, sprayBottle().plan, shortHold());
+  EXPECT_FALSE(v.held) << v.reason;
+  EXPECT_LT(v.rise_m, 0.05);
+}
+
+// kitchen_drawer_cup, end to end in the real scene (hollow cup in the drawer, counter above):
+// a hook of three fingers over the rim with no opposing thumb (the fixture's CloseHand left the
+// thumb in the air) is not a grasp — nothing squeezes the 3 mm wall, so the cup must stay in
+// the drawer. Data: tests/physics/data/kitchen_drawer_cup.no_thumb.plan.json (grasp_fixture.h).
+TEST(LiftTest, DrawerCupHookWithoutThumbDrops) {
+  const auto scene = loadScene(test::sourcePath("scenes/kitchen_drawer_cup.yaml"));
+  const Plan plan = loadPlan(test::sourcePath("tests/physics/data/kitchen_drawer_cup.no_thumb.plan.json"));
+  const LiftVerdict v = runLiftTest(*scene, plan, shortHold());
+  EXPECT_EQ(v.status, "ok");
+  EXPECT_FALSE(v.held) << v.reason;
+  EXPECT_LT(v.rise_m, 0.02);
+  EXPECT_LT(v.max_penetration_m, 0.003);
+}
+
+// kitchen_drawer_cup: the issue's grasp, when a plan for it exists.
+TEST(LiftTest, DrawerCupPlannedGraspHolds) {
+  std::string path = test::sourcePath("tests/physics/data/kitchen_drawer_cup.plan.json");
+  if (const char* env = std::getenv("GRASPSIM_DRAWER_CUP_PLAN")) path = env;
+  if (!std::filesystem::exists(path)) GTEST_SKIP() << "no kitchen_drawer_cup plan at " << path;
+  const auto scene = loadScene(test::sourcePath("scenes/kitchen_drawer_cup.yaml"));
+  const Plan plan = loadPlan(path);
+  const LiftVerdict v = runLiftTest(*scene, plan, {}, path);
+  EXPECT_TRUE(v.held) << v.reason;
+  LiftTestOptions open = shortHold();
+  open.mutation = HandMutation::Open;
+  EXPECT_FALSE(runLiftTest(*scene, plan, open, path).held);
+}
+
+// Bad input: one Error naming the plan file and the field.
+TEST(LiftTest, RejectsPlansThatDoNotFitTheScene) {
+  const Fixture& f = sprayBottle();
+  auto message = [&](const Plan& p) {
+    try {
+      validatePlanForScene(*f.scene, p, "p.json");
+    } catch (const Error& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_EQ(message(f.plan), "");
+
+  Plan other = f.plan;
+  other.scene = "scenes/kitchen_drawer_cup.yaml";
+  EXPECT_NE(message(other).find("p.json: scene: the plan is for 'scenes/kitchen_drawer_cup.yaml'"), std::string::npos)
+      << message(other);
+
+  Plan unknown = f.plan;
+  unknown.arms[0].joint_names[3] = "Shoulder_9_R";
+  EXPECT_NE(message(unknown).find("arms[0].joint_names"), std::string::npos) << message(unknown);
+  EXPECT_NE(message(unknown).find("Shoulder_9_R"), std::string::npos) << message(unknown);
+
+  Plan narrow = f.plan;
+  narrow.arms[0].pruned_path[1] = narrow.arms[0].pruned_path[1].head(9).eval();
+  EXPECT_NE(message(narrow).find("arms[0].pruned_path[1]: expected 10 values"), std::string::npos) << message(narrow);
+
+  Plan elsewhere = f.plan;
+  elsewhere.arms[0].pruned_path[0][4] += 0.3;
+  EXPECT_NE(message(elsewhere).find("does not start at the scene's start configuration"), std::string::npos) << message(elsewhere);
+
+  Plan finger = f.plan;
+  finger.arms[0].grasp.hand_joint_values["Elbow_R"] = 0.1;
+  EXPECT_NE(message(finger).find("'Elbow_R' is not a finger joint"), std::string::npos) << message(finger);
+
+  Plan timeout = f.plan;
+  timeout.status = "timeout";
+  EXPECT_NE(message(timeout).find("status"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace graspsim

@@ -1,0 +1,70 @@
+// Benchmark: the grasp-and-lift test (approach, close, settle, lift 0.1 m, hold 3 s) in wall
+// time against simulated time. Counters: sim_s (simulated seconds), rtf (real-time factor =
+// simulated / wall; the target is >= 10), us_per_step. Plans come from the physics
+// suite's data: the drawer scene replays the grasp fixture's plan (the planner has no drawer
+// plan yet; the replay costs the same whether or not it holds), the spray bottle a
+// Grasp-RRT plan that holds. Also the cost of one step with everything at rest. Never asserts.
+
+#include <benchmark/benchmark.h>
+
+#include "dynamics/lift_test.h"
+#include "dynamics/simulation.h"
+#include "plan/plan.h"
+#include "scene/scene.h"
+
+namespace {
+
+using namespace graspsim;
+
+void liftTest(benchmark::State& state, const char* scene_file, const char* plan_file, double dt) {
+  const auto scene = loadScene(std::string(GRASPSIM_SOURCE_DIR) + "/" + scene_file);
+  const Plan plan = loadPlan(std::string(GRASPSIM_SOURCE_DIR) + "/" + plan_file);
+  LiftTestOptions o;
+  o.sim.time_step = dt;
+  double sim = 0.0, wall = 0.0;
+  long steps = 0;
+  bool held = false;
+  for (auto _ : state) {
+    const LiftVerdict v = runLiftTest(*scene, plan, o);
+    sim += v.sim_time_s;
+    wall += v.wall_time_s;
+    steps += static_cast<long>(v.sim_time_s / dt + 0.5);
+    held = v.held;
+  }
+  state.counters["sim_s"] = sim / static_cast<double>(state.iterations());
+  state.counters["rtf"] = sim / wall;
+  state.counters["us_per_step"] = 1e6 * wall / static_cast<double>(steps);
+  state.counters["held"] = held ? 1 : 0;
+}
+
+void BM_LiftTest_DrawerCup(benchmark::State& s) {
+  liftTest(s, "scenes/kitchen_drawer_cup.yaml", "tests/physics/data/kitchen_drawer_cup.no_thumb.plan.json", 1e-3);
+}
+void BM_LiftTest_SprayBottle(benchmark::State& s) {
+  liftTest(s, "scenes/compare_free.yaml", "tests/physics/data/compare_free.plan.json", 1e-3);
+}
+// The same at 2 ms steps, for comparison (not the default: see simulation.h).
+void BM_LiftTest_DrawerCup_2ms(benchmark::State& s) {
+  liftTest(s, "scenes/kitchen_drawer_cup.yaml", "tests/physics/data/kitchen_drawer_cup.no_thumb.plan.json", 2e-3);
+}
+
+/// One step of the drawer scene at rest (robot holding its start, cup on the drawer bottom),
+/// with the plan's joints free and the rest locked, as in the lift test.
+void BM_Step_DrawerAtRest(benchmark::State& state) {
+  const auto scene = loadScene(std::string(GRASPSIM_SOURCE_DIR) + "/scenes/kitchen_drawer_cup.yaml");
+  SimOptions so;
+  so.active_joints = scene->robot->groups.at("torso_right_arm").q_indices;
+  for (int q : scene->robot->findHand("right")->fingerQIndices()) so.active_joints.push_back(q);
+  Simulation sim(*scene, scene->robot->model, so);
+  for (int k = 0; k < 200; ++k) sim.step();  // settle the contacts first
+  for (auto _ : state) benchmark::DoNotOptimize(sim.step());
+  state.counters["object_pieces"] = sim.stats().object_pieces;
+}
+
+}  // namespace
+
+BENCHMARK(BM_LiftTest_DrawerCup)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK(BM_LiftTest_SprayBottle)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK(BM_LiftTest_DrawerCup_2ms)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK(BM_Step_DrawerAtRest)->Unit(benchmark::kMicrosecond);
+BENCHMARK_MAIN();

@@ -1,0 +1,81 @@
+// graspsim simulate SCENE PLAN [--shake] [--json] [--out DIR]: replays a plan on the dynamic
+// ARMAR-III in Bullet — approach, close, settle, lift by the scene's lift height, hold 3 s,
+// optionally shake — and prints the verdict. Exit 0 held, 1 dropped, 2 bad input (a plan for
+// another scene, unknown joints, waypoints of the wrong width: one line naming file and field).
+
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+
+#include "cli_util.h"
+#include "commands.h"
+#include "core/error.h"
+#include "dynamics/lift_test.h"
+#include "plan/plan.h"
+#include "scene/scene.h"
+
+namespace graspsim::cli {
+namespace {
+
+struct SimulateOptions {
+  std::string scene, plan, out;
+  bool shake = false, json = false;
+  double grip_torque = LiftTestOptions{}.grip_torque;
+  double hold_time = LiftTestOptions{}.hold_time;
+  double record_interval = 1.0 / 30.0;
+  std::string preshape;
+};
+
+int runSimulate(const SimulateOptions& o) {
+  if (!(o.grip_torque > 0.0)) throw Error("--grip-torque", "must be positive");
+  if (!(o.hold_time >= 0.0)) throw Error("--hold", "must not be negative");
+  const auto scene = loadScene(o.scene);
+  const Plan plan = loadPlan(o.plan);
+  LiftTestOptions lo;
+  lo.shake = o.shake;
+  lo.grip_torque = o.grip_torque;
+  lo.hold_time = o.hold_time;
+  lo.preshape = o.preshape;
+  lo.record_interval = o.out.empty() ? 0.0 : o.record_interval;
+  const LiftVerdict v = runLiftTest(*scene, plan, lo, o.plan);
+
+  if (!o.out.empty()) {
+    std::filesystem::create_directories(o.out);
+    const auto path = std::filesystem::path(o.out) / "verdict.json";
+    std::ofstream f(path);
+    if (!f) throw Error(path.string(), "cannot open for writing");
+    f << verdictToJson(v) << '\n';
+    const auto frames = std::filesystem::path(o.out) / "replay.json";
+    std::ofstream g(frames);
+    if (!g) throw Error(frames.string(), "cannot open for writing");
+    g << verdictToJson(v, true) << '\n';
+  }
+  if (o.json) {
+    std::cout << verdictToJson(v) << '\n';
+  } else {
+    std::printf("%s: %s (rise %.3f m, slip %.4f m, rotation %.2f deg, grip %.1f N, %.2f s simulated in %.2f s)\n",
+                v.held ? "HELD" : "DROPPED", v.reason.c_str(), v.rise_m, v.slip_m, v.rotation_deg, v.grip_force_n, v.sim_time_s,
+                v.wall_time_s);
+  }
+  return v.held ? 0 : 1;
+}
+
+}  // namespace
+
+void addSimulateCommand(CLI::App& root, int& exit_code) {
+  auto o = std::make_shared<SimulateOptions>();
+  CLI::App* sub = root.add_subcommand(
+      "simulate", "Replay a plan in Bullet: approach, close, lift, hold 3 s (exit 0 held, 1 dropped, 2 bad input)");
+  sub->add_option("scene", o->scene, "Scene file")->required();
+  sub->add_option("plan", o->plan, "Plan file (JSON)")->required();
+  sub->add_flag("--shake", o->shake, "Shake the hand along x, y and z after the hold");
+  sub->add_flag("--json", o->json, "Print the verdict as JSON");
+  sub->add_option("--out", o->out, "Write verdict.json and replay.json (recorded frames) into this directory");
+  sub->add_option("--grip-torque", o->grip_torque, "Finger motor torque in N m")->capture_default_str();
+  sub->add_option("--hold", o->hold_time, "Hold time in s")->capture_default_str();
+  sub->add_option("--preshape", o->preshape, "Hand preshape the plan was made with (default: the hand's first, as the planner)");
+  sub->callback([o, &exit_code] { exit_code = runSimulate(*o); });
+}
+
+}  // namespace graspsim::cli
