@@ -60,7 +60,7 @@ CliRun graspsim(const std::string& args) {
 std::string q(const std::string& s) { return "'" + s + "'"; }
 
 TEST(Cli, HelpForEverySubcommand) {
-  for (const char* sub : {"", "info", "kinematics", "check", "plan", "validate", "bench", "quality", "render"}) {
+  for (const char* sub : {"", "info", "kinematics", "check", "plan", "validate", "bench", "quality", "render", "simulate"}) {
     const CliRun r = graspsim(std::string(sub) + " --help");
     EXPECT_EQ(r.code, 0) << sub;
     EXPECT_NE(r.out.find("Usage"), std::string::npos) << sub;
@@ -169,6 +169,22 @@ TEST(Cli, PlanValidateAndRenderOnReferenceCan) {
   // No time-out and no iteration budget is refused rather than run forever.
   const CliRun unbounded = graspsim("plan " + scene + " --timeout 0");
   EXPECT_EQ(unbounded.code, 2);
+}
+
+TEST(Cli, SimulateAPlannedGrasp) {
+  const std::string scene = q(src("scenes/compare_free.yaml"));
+  const CliRun r = graspsim("simulate " + scene + " " + q(src("tests/physics/data/compare_free.plan.json")) + " --json");
+  ASSERT_EQ(r.code, 0) << r.out << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_TRUE(j["held"].get<bool>());
+  for (const char* key : {"rise_m", "slip_m", "rotation_deg", "drop_time_s", "max_penetration_m", "tracking_error_rad",
+                          "sim_time_s", "wall_time_s"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  // A plan for another scene's object is refused, not simulated.
+  const CliRun other = graspsim("simulate " + q(src("scenes/reference_can.yaml")) + " " +
+                                q(src("tests/physics/data/compare_free.plan.json")));
+  EXPECT_EQ(other.code, 2) << other.out;
+  EXPECT_EQ(other.errLines(), 1) << other.err;
 }
 
 TEST(Cli, BadInputGivesOneLineAndExitCode2) {
