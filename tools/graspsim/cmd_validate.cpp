@@ -12,6 +12,7 @@
 #include "core/error.h"
 #include "motion/motion_validator.h"
 #include "plan/plan.h"
+#include "plan_checks.h"
 #include "plan_scene_match.h"
 #include "scene/scene.h"
 
@@ -24,23 +25,24 @@ struct ValidateOptions {
   bool json = false;
 };
 
-int runValidate(const ValidateOptions& o) {
-  if (!(o.resolution > 0.0)) throw Error("--resolution", "must be positive");
-  const auto scene = loadScene(o.scene);
-  const Plan plan = loadPlan(o.plan);
+}  // namespace
+
+std::vector<std::string> planProblems(const std::shared_ptr<const Scene>& scene_ptr, const Plan& plan, double resolution,
+                                      const std::string& plan_file) {
+  const Scene& scene = *scene_ptr;
   std::vector<std::string> problems;
-  CollisionWorld world(scene);
-  const CollisionReport start = world.check(scene->q_start);
+  CollisionWorld world(scene_ptr);
+  const CollisionReport start = world.check(scene.q_start);
   if (!start.valid) problems.push_back("start configuration: " + start.describe());
   if (!plan.success()) problems.push_back("plan status is '" + plan.status + "'");
   for (const PlanArm& arm : plan.arms) {
-    const MatchedArm matched = matchArm(*scene, arm, o.plan);
+    const MatchedArm matched = matchArm(scene, arm, plan_file);
     // The arm's start must be the scene's start.
-    if (!arm.pruned_path.empty() && (arm.pruned_path.front() - matched.group.gather(scene->q_start)).cwiseAbs().maxCoeff() > 1e-9)
+    if (!arm.pruned_path.empty() && (arm.pruned_path.front() - matched.group.gather(scene.q_start)).cwiseAbs().maxCoeff() > 1e-9)
       problems.push_back(arm.hand + " arm: the pruned path does not start at the scene's start configuration");
     // Waypoints and edges with the hand in its planned open state (the start's finger values).
-    world.setConfiguration(scene->q_start);
-    MotionValidator validator(world, matched.group, o.resolution);
+    world.setConfiguration(scene.q_start);
+    MotionValidator validator(world, matched.group, resolution);
     for (std::size_t i = 0; i < arm.pruned_path.size(); ++i) {
       const CollisionReport r = world.check(validator.fullConfiguration(arm.pruned_path[i]));
       if (!r.valid) problems.push_back(arm.hand + " arm: waypoint " + std::to_string(i) + ": " + r.describe());
@@ -59,6 +61,16 @@ int runValidate(const ValidateOptions& o) {
       if (!r.valid) problems.push_back(arm.hand + " arm: closed hand at the grasp: " + r.describe());
     }
   }
+  return problems;
+}
+
+namespace {
+
+int runValidate(const ValidateOptions& o) {
+  if (!(o.resolution > 0.0)) throw Error("--resolution", "must be positive");
+  const auto scene = loadScene(o.scene);
+  const Plan plan = loadPlan(o.plan);
+  const std::vector<std::string> problems = planProblems(scene, plan, o.resolution, o.plan);
   if (o.json) {
     std::cout << nlohmann::json{{"valid", problems.empty()}, {"problems", problems}}.dump(2) << '\n';
   } else {

@@ -16,5 +16,6 @@ void addValidateCommand(CLI::App& root, int& exit_code);
 void addBenchCommand(CLI::App& root, int& exit_code);
 void addQualityCommand(CLI::App& root, int& exit_code);
 void addSimulateCommand(CLI::App& root, int& exit_code);
+void addRunCommand(CLI::App& root, int& exit_code);
 
 }  // namespace graspsim::cli

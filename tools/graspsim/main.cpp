@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   graspsim::cli::addBenchCommand(app, exit_code);
   graspsim::cli::addQualityCommand(app, exit_code);
   graspsim::cli::addSimulateCommand(app, exit_code);
+  graspsim::cli::addRunCommand(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
