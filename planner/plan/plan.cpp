@@ -29,7 +29,7 @@ json graspJson(const PlanGrasp& g) {
   json contacts = json::array();
   for (const auto& c : g.contacts)
     contacts.push_back({{"p", vec(c.p)}, {"n", vec(c.n)}, {"link", c.link}});
-  return {{"hand", g.hand}, {"hand_joint_values", g.hand_joint_values}, {"contacts", contacts},
+  return {{"hand", g.hand}, {"preshape", g.preshape}, {"hand_joint_values", g.hand_joint_values}, {"contacts", contacts},
           {"epsilon", g.epsilon}, {"quality", g.quality}, {"force_closure", g.force_closure}};
 }
 
@@ -96,6 +96,7 @@ struct Reader {
 PlanGrasp readGrasp(const Reader& r) {
   PlanGrasp g;
   g.hand = r.child("hand").string();
+  if (r.has("preshape")) g.preshape = r.child("preshape").string();
   const Reader values = r.child("hand_joint_values");
   if (!values.j.is_object()) values.fail("expected an object of joint values");
   for (const auto& [name, v] : values.j.items()) g.hand_joint_values[name] = values.child(name).number();

@@ -21,6 +21,7 @@ struct PlanContact {
 
 struct PlanGrasp {
   std::string hand;                                 ///< "right", "left", or "both"
+  std::string preshape;                             ///< the hand preshape during the approach ("" = the hand's first)
   std::map<std::string, double> hand_joint_values;  ///< closed finger joints (rad)
   std::vector<PlanContact> contacts;
   double epsilon = 0.0;  ///< grasp wrench space ε

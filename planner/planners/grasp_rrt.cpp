@@ -191,6 +191,7 @@ class GraspRrtSearch {
       }, prune_rng, o_.pruning);
       PlanGrasp& g = arm.grasp;
       g.hand = hand_.name;
+      g.preshape = hand_.preshapes[preshapeIndex()].name;
       for (int qi : hand_.fingerQIndices()) g.hand_joint_values[m.joints[m.q_joints[qi]].name] = best_.closing.q[qi];
       for (const auto& c : best_.closing.contacts) g.contacts.push_back({c.p_W, c.n_W, m.links[c.link].name});
       g.epsilon = best_.score.epsilon;

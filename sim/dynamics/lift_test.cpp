@@ -178,13 +178,16 @@ LiftVerdict runLiftTest(const Scene& scene, const Plan& plan, const LiftTestOpti
     const HandSpec& hand = *hands[i];
     hand_links.insert(hand.links.begin(), hand.links.end());
     // Open values: the start with the preshape applied, as the planner does.
+    // The option wins; else the preshape the plan records; else the hand's first.
+    std::string wanted = opt.preshape;
+    if (wanted.empty() && i < plan.arms.size()) wanted = plan.arms[i].grasp.preshape;
     const Preshape* pre = nullptr;
     for (const Preshape& p : hand.preshapes)
-      if (opt.preshape.empty() || p.name == opt.preshape) {
+      if (wanted.empty() || p.name == wanted) {
         pre = &p;
         break;
       }
-    if (!opt.preshape.empty() && !pre) throw Error("preshape", "hand '" + hand.name + "' has no preshape '" + opt.preshape + "'");
+    if (!wanted.empty() && !pre) throw Error("preshape", "hand '" + hand.name + "' has no preshape '" + wanted + "'");
     if (pre)
       for (const auto& [qi, val] : pre->values) q_cmd[qi] = val;
     const auto& values = fingerValuesOf(plan, i);

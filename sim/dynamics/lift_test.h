@@ -62,8 +62,8 @@ struct LiftTestOptions {
   double shake_amplitude = 0.015;   ///< m
   double shake_frequency = 1.5;     ///< Hz (peak speed 0.14 m/s, peak acceleration 1.3 m/s^2)
   int shake_cycles = 2;             ///< per axis
-  /// The hand preshape the plan was made with (the fingers' open values during the approach):
-  /// "" = the hand's first preshape, the planner's default. Plans do not record it (yet).
+  /// The hand preshape (the fingers' open values during the approach): "" = the one the plan
+  /// records (grasp.preshape), else the hand's first preshape, the planner's default.
   std::string preshape;
   HandMutation mutation = HandMutation::None;
   int active_finger = 0;            ///< index into the hand's fingers, for OneFinger

@@ -340,6 +340,20 @@ struct Simulation::Impl {
   }
 
   void buildEnvironment(const Scene& scene) {
+    // The floor (z = 0 in the world frame, where the robot stands): scenes list the furniture,
+    // not the ground, and an object knocked off its support must land somewhere.
+    {
+      shapes.push_back(std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), 0.0));
+      auto floor = std::make_unique<btCollisionObject>();
+      floor->setCollisionShape(shapes.back().get());
+      floor->setFriction(0.5);
+      floor->setRestitution(0.0);
+      floor->setCollisionFlags(floor->getCollisionFlags() | btCollisionObject::CF_STATIC_OBJECT);
+      world->addCollisionObject(floor.get(), btBroadphaseProxy::StaticFilter,
+                                btBroadphaseProxy::AllFilter ^ btBroadphaseProxy::StaticFilter);
+      static_names[floor.get()] = "floor";
+      statics.push_back(std::move(floor));
+    }
     free_body_of_scene.assign(scene.environment.size(), -1);
     for (std::size_t i = 0; i < scene.environment.size(); ++i) {
       const Body& b = scene.environment[i];

@@ -21,6 +21,7 @@ Plan samplePlan() {
   a.path = {Eigen::Vector2d(0, 0), Eigen::Vector2d(0.5, -0.25), Eigen::Vector2d(1, 0.125)};
   a.pruned_path = {a.path.front(), a.path.back()};
   a.grasp.hand = "right";
+  a.grasp.preshape = "power";
   a.grasp.hand_joint_values = {{"f1", 0.7}, {"f2", 1.1}};
   a.grasp.contacts = {{Eigen::Vector3d(0.1, 0.2, 0.3), Eigen::Vector3d(0, 0, 1), "f1"}};
   a.grasp.epsilon = 0.02;
@@ -47,6 +48,7 @@ TEST(PlanJson, RoundTripKeepsEveryField) {
   EXPECT_TRUE(q.arms[0].path[1].isApprox(p.arms[0].path[1]));
   EXPECT_EQ(q.arms[0].pruned_path.size(), 2u);
   EXPECT_EQ(q.grasp.hand_joint_values.at("f2"), 1.1);
+  EXPECT_EQ(q.grasp.preshape, "power");
   ASSERT_EQ(q.grasp.contacts.size(), 1u);
   EXPECT_EQ(q.grasp.contacts[0].link, "f1");
   EXPECT_TRUE(q.grasp.force_closure);

@@ -74,7 +74,7 @@ void addSimulateCommand(CLI::App& root, int& exit_code) {
   sub->add_option("--out", o->out, "Write verdict.json and replay.json (recorded frames) into this directory");
   sub->add_option("--grip-torque", o->grip_torque, "Finger motor torque in N m")->capture_default_str();
   sub->add_option("--hold", o->hold_time, "Hold time in s")->capture_default_str();
-  sub->add_option("--preshape", o->preshape, "Hand preshape the plan was made with (default: the hand's first, as the planner)");
+  sub->add_option("--preshape", o->preshape, "Hand preshape during the approach (default: the plan's, else the hand's first)");
   sub->callback([o, &exit_code] { exit_code = runSimulate(*o); });
 }
 
