@@ -18,6 +18,15 @@ struct JointState {
   bool moving = true;
 };
 
+/// Whether a finger link may not enter the static hand links: the flag of the finger joint it
+/// hangs from (links moved by a joint keep their own joint's rule).
+bool stopsOnPalm(const RobotModel& m, const HandSpec& hand, int link) {
+  for (const auto& f : hand.fingers)
+    for (const auto& fj : f.joints)
+      if (m.joints[fj.joint].child_link == link) return fj.stop_on_palm;
+  return true;
+}
+
 }  // namespace
 
 void applyPreshape(const HandSpec& hand, int preshape, Eigen::VectorXd& q_full) {
@@ -42,18 +51,22 @@ HandClosingResult closeHand(CollisionWorld& world, const HandSpec& hand, const E
       subtree(m, m.joints[fj.joint].child_link, js.moved_links);
       for (std::size_t g = 0; g < hand.fingers.size(); ++g)
         if (g != f) js.others.insert(js.others.end(), finger_links[g].begin(), finger_links[g].end());
-      if (fj.stop_on_palm) js.others.insert(js.others.end(), hand.static_links.begin(), hand.static_links.end());
       fingers[f].push_back(js);
     }
   }
 
   HandClosingResult out;
   out.q = q_full;
+  std::vector<bool> palm_stops(m.links.size(), true);
+  for (int l : hand.links) palm_stops[l] = stopsOnPalm(m, hand, l);
   auto blocked = [&](const JointState& js) {
     for (int l : js.moved_links) {
       if (world.linkHitsObject(l) || world.linkHitsEnvironment(l)) return true;
       for (int o : js.others)
         if (world.linksCollide(l, o)) return true;
+      if (palm_stops[l])
+        for (int sl : hand.static_links)
+          if (world.linksCollide(l, sl)) return true;
     }
     return false;
   };

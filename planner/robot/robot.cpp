@@ -178,6 +178,13 @@ std::shared_ptr<const Robot> loadRobot(const std::string& urdf_path, const std::
   if (root.has("hands")) {
     const YamlReader hands = root["hands"];
     for (const auto& hname : hands.keys()) robot->hands.push_back(readHand(*robot, hname, hands[hname]));
+    // A finger link that the palm does not stop may overlap the palm: the same rule for
+    // closing and for every later check.
+    for (const auto& h : robot->hands)
+      for (const auto& f : h.fingers)
+        for (const auto& fj : f.joints)
+          if (!fj.stop_on_palm)
+            for (int sl : h.static_links) robot->allowPair(m.joints[fj.joint].child_link, sl);
   }
   if (root.has("allowed_collisions")) {
     const YamlReader pairs = root["allowed_collisions"];
