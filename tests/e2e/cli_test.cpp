@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <array>
 #include <cstdio>
@@ -44,7 +45,8 @@ std::string slurp(const std::filesystem::path& p) {
 
 /// Runs `graspsim ARGS` (args already shell-quoted by the caller where needed).
 CliRun graspsim(const std::string& args) {
-  const auto dir = std::filesystem::temp_directory_path() / "graspsim_e2e";
+  // Per process: ctest runs each test in its own process, several at a time.
+  const auto dir = std::filesystem::temp_directory_path() / "graspsim_e2e" / ("run" + std::to_string(getpid()));
   std::filesystem::create_directories(dir);
   static int counter = 0;
   const auto out = dir / ("out" + std::to_string(++counter)), err = dir / ("err" + std::to_string(counter));
