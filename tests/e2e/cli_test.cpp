@@ -175,8 +175,14 @@ TEST(Cli, PlanValidateAndRenderOnReferenceCan) {
 
 TEST(Cli, SimulateAPlannedGrasp) {
   const std::string scene = q(src("scenes/compare_free.yaml"));
-  const CliRun r = graspsim("simulate " + scene + " " + q(src("tests/physics/data/compare_free.plan.json")) + " --json");
+  const auto dir = scratch();
+  const CliRun r = graspsim("simulate " + scene + " " + q(src("tests/physics/data/compare_free.plan.json")) +
+                            " --json --frames " + q((dir / "frames").string()) + " --fps 2");
   ASSERT_EQ(r.code, 0) << r.out << r.err;
+  // 2 frames per simulated second over the whole replay (7.6 s): at least 14 PNG files.
+  int frames = 0;
+  for (const auto& e : std::filesystem::directory_iterator(dir / "frames")) frames += e.path().extension() == ".png";
+  EXPECT_GE(frames, 14);
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_TRUE(j["held"].get<bool>());
   for (const char* key : {"rise_m", "slip_m", "rotation_deg", "drop_time_s", "max_penetration_m", "tracking_error_rad",

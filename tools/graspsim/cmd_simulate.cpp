@@ -3,6 +3,8 @@
 // optionally shake — and prints the verdict. Exit 0 held, 1 dropped, 2 bad input (a plan for
 // another scene, unknown joints, waypoints of the wrong width: one line naming file and field).
 
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -12,6 +14,8 @@
 #include "commands.h"
 #include "core/error.h"
 #include "dynamics/lift_test.h"
+#include "render/image.h"
+#include "render/renderer.h"
 #include "plan/plan.h"
 #include "scene/scene.h"
 
@@ -25,7 +29,36 @@ struct SimulateOptions {
   double hold_time = LiftTestOptions{}.hold_time;
   double record_interval = 1.0 / 30.0;
   std::string preshape;
+  std::string frames, video, camera = "front";
+  double fps = 30.0;
 };
+
+/// Renders the recorded frames as DIR/frame_00000.png ... and optionally encodes a video.
+void writeFrames(const Scene& scene, const LiftVerdict& v, const SimulateOptions& o) {
+  const Camera* cam = scene.findCamera(o.camera);
+  if (!cam) throw Error("--camera", "scene '" + scene.name + "' has no camera '" + o.camera + "'");
+  std::filesystem::create_directories(o.frames);
+  render::Renderer renderer;
+  render::SceneStyle style;
+  style.use_sim_mesh = true;  // the solid the simulator moves
+  for (std::size_t i = 0; i < v.frames.size(); ++i) {
+    char name[32];
+    std::snprintf(name, sizeof name, "frame_%05zu.png", i);
+    render::writePng(renderer.renderFrame(scene, v.frames[i].q, v.frames[i].X_WO, *cam, {}, style),
+                     (std::filesystem::path(o.frames) / name).string());
+  }
+  std::fprintf(stderr, "wrote %zu frames to %s\n", v.frames.size(), o.frames.c_str());
+  if (o.video.empty()) return;
+  if (std::system("command -v ffmpeg >/dev/null 2>&1") != 0) {
+    std::fprintf(stderr, "graspsim simulate: --video needs ffmpeg, which is not installed (apt-get install ffmpeg); the frames are in %s\n",
+                 o.frames.c_str());
+    return;
+  }
+  const std::string cmd = "ffmpeg -loglevel error -y -framerate " + std::to_string(o.fps) + " -i '" + o.frames +
+                          "/frame_%05d.png' -pix_fmt yuv420p '" + o.video + "'";
+  if (std::system(cmd.c_str()) != 0) throw Error("--video", "ffmpeg failed to write " + o.video);
+  std::fprintf(stderr, "wrote %s\n", o.video.c_str());
+}
 
 int runSimulate(const SimulateOptions& o) {
   if (!(o.grip_torque > 0.0)) throw Error("--grip-torque", "must be positive");
@@ -37,7 +70,9 @@ int runSimulate(const SimulateOptions& o) {
   lo.grip_torque = o.grip_torque;
   lo.hold_time = o.hold_time;
   lo.preshape = o.preshape;
-  lo.record_interval = o.out.empty() ? 0.0 : o.record_interval;
+  if (!(o.fps > 0.0 && o.fps <= 240.0)) throw Error("--fps", "must lie in (0, 240]");
+  if (!o.video.empty() && o.frames.empty()) throw Error("--video", "needs --frames DIR for the images");
+  lo.record_interval = !o.frames.empty() ? 1.0 / o.fps : (o.out.empty() ? 0.0 : o.record_interval);
   const LiftVerdict v = runLiftTest(*scene, plan, lo, o.plan);
 
   if (!o.out.empty()) {
@@ -51,6 +86,7 @@ int runSimulate(const SimulateOptions& o) {
     if (!g) throw Error(frames.string(), "cannot open for writing");
     g << verdictToJson(v, true) << '\n';
   }
+  if (!o.frames.empty()) writeFrames(*scene, v, o);
   if (o.json) {
     std::cout << verdictToJson(v) << '\n';
   } else {
@@ -75,6 +111,10 @@ void addSimulateCommand(CLI::App& root, int& exit_code) {
   sub->add_option("--grip-torque", o->grip_torque, "Finger motor torque in N m")->capture_default_str();
   sub->add_option("--hold", o->hold_time, "Hold time in s")->capture_default_str();
   sub->add_option("--preshape", o->preshape, "Hand preshape during the approach (default: the plan's, else the hand's first)");
+  sub->add_option("--frames", o->frames, "Render the replay into DIR/frame_00000.png ...");
+  sub->add_option("--fps", o->fps, "Frames per simulated second for --frames")->capture_default_str();
+  sub->add_option("--camera", o->camera, "Scene camera for --frames")->capture_default_str();
+  sub->add_option("--video", o->video, "Encode the frames as FILE.mp4 with ffmpeg (when installed)");
   sub->callback([o, &exit_code] { exit_code = runSimulate(*o); });
 }
 
