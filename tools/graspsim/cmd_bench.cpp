@@ -100,6 +100,10 @@ int runBench(const BenchOptions& o) {
   std::cout << "solved " << solved << "/" << o.runs << "; medians over the solved runs:\n";
   std::cout << "| total (s) | RRT (s) | approach (s) | scoring (s) | approach trajectories | grasp scores | quality |\n"
                "|---|---|---|---|---|---|---|\n";
+  if (solved == 0) {
+    std::cout << "| - | - | - | - | - | - | - |\n";
+    return 0;
+  }
   std::cout << "| " << median(total) << " | " << median(t_rrt) << " | " << median(t_app) << " | " << median(t_score)
             << " | " << std::setprecision(1) << median(n_app) << " | " << median(n_score) << " | " << std::setprecision(4)
             << median(quality) << " |\n";
