@@ -51,6 +51,14 @@ if(GRASPSIM_BUILD_BENCH)
   set_tests_properties(bench_collision_smoke bench_wrench_space_smoke bench_render_smoke bench_sim_smoke PROPERTIES LABELS bench)
 endif()
 
+# The committed robot model and scene meshes are what their generators write now.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME generated_armar3_urdf_is_current COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/generate-armar3-urdf --check)
+  add_test(NAME generated_scene_meshes_are_current COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/generate-scene-meshes --check)
+  set_tests_properties(generated_armar3_urdf_is_current generated_scene_meshes_are_current PROPERTIES LABELS data)
+endif()
+
 # find_package(graspsim) from a downstream project: install into a scratch prefix, then
 # configure, build and run a tiny consumer against it.
 add_test(NAME consumer_find_package
