@@ -141,9 +141,9 @@ class GraspRrtSearch {
     for (const auto& q : approach.path) last = addNode(q, last, true);
     const auto t_score = Clock::now();
     stats_.approach_time_s += seconds(t_start, t_score);
-    if (approach.status == ApproachStatus::Collision || approach.status == ApproachStatus::Reached) {
-      scoreGrasp(last, t0);
-    }
+    // Alg. 2-3: whatever ended the approach (contact, joint limit, the target reached), the
+    // last valid node is the grasping pose that gets evaluated.
+    scoreGrasp(last, t0);
     stats_.score_time_s += seconds(t_score, Clock::now());
   }
 
