@@ -217,6 +217,9 @@ TEST(Cli, BadInputGivesOneLineAndExitCode2) {
       {"check " + scene + " --group torso_right_arm --q 0,0", "--q: group 'torso_right_arm' has 10 joints, got 2"},
       {"check " + scene + " --q 0,0", "--q: needs --group"},
       {"info", "input is required"},
+      {"plan " + q(src("scenes/reference_can.yaml")) + " --out /nonexistent/dir/p.json", "/nonexistent/dir/p.json: the directory"},
+      {"plan " + q(src("scenes/reference_can.yaml")) + " --hand middle --iterations 5", "--hand: unknown hand 'middle'"},
+      {"render " + q(src("scenes/reference_can.yaml")) + " --camera top --out " + q((dir / "x.png").string()), "--camera: unknown camera 'top'"},
   };
   for (const auto& c : cases) {
     const CliRun r = graspsim(c.args);

@@ -3,6 +3,7 @@
 // Plans a reach-and-grasp motion with Grasp-RRT. Exit 0 success, 1 no solution within the
 // budget (the plan is still written, with status "timeout"), 2 bad input.
 
+#include <filesystem>
 #include <iomanip>
 #include <iostream>
 #include <memory>
@@ -41,6 +42,12 @@ void validate(const PlanOptions& o) {
 int runPlan(const PlanOptions& o) {
   validate(o);
   const auto scene = loadScene(o.scene);
+  if (!o.out.empty()) {
+    // Fail before planning, not after: a plan that cannot be written is lost.
+    const auto dir = std::filesystem::absolute(o.out).parent_path();
+    std::error_code ec;
+    if (!std::filesystem::is_directory(dir, ec)) throw Error(o.out, "the directory " + dir.string() + " does not exist");
+  }
   const Plan plan = planGraspRrt(scene, o.rrt, o.seed);
   if (!o.out.empty()) savePlan(plan, o.out);
   if (!o.quiet) {
