@@ -31,8 +31,7 @@ target_link_libraries(graspsim_planner
   PUBLIC Eigen3::Eigen
   PRIVATE PkgConfig::BULLET64 urdfdom::urdfdom_model assimp::assimp yaml-cpp Qhull::qhull_r nanoflann::nanoflann
           nlohmann_json::nlohmann_json)
-# yaml-cpp appears in one public header (core/yaml_reader.h), which is internal: not installed.
-target_link_libraries(graspsim_planner PUBLIC $<BUILD_INTERFACE:yaml-cpp>)
+# core/yaml_reader.h (yaml-cpp) is used only inside the library: not installed.
 
 install(TARGETS graspsim_planner EXPORT graspsimTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})

@@ -1,9 +1,17 @@
-# Tests: unit (fast, per module), e2e (the graspsim program on real files), consumer (install +
-# find_package). Data paths come in through GRASPSIM_SOURCE_DIR.
+# Tests: unit (fast, per module), render, physics, e2e (the graspsim program on real files),
+# consumer (install + find_package). Data paths come in through GRASPSIM_SOURCE_DIR.
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-add_executable(unit_tests
+# One gtest executable per label; each test becomes its own ctest entry.
+function(graspsim_add_gtest name label)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE graspsim::planner graspsim::sim GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE GRASPSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+graspsim_add_gtest(unit_tests unit
   unit/mesh_test.cpp
   unit/kinematics_test.cpp
   unit/robot_test.cpp
@@ -15,26 +23,15 @@ add_executable(unit_tests
   unit/grasp_rrt_test.cpp
   unit/wrench_space_test.cpp
 )
-target_link_libraries(unit_tests PRIVATE graspsim::planner graspsim::sim GTest::gtest_main)
-target_compile_definitions(unit_tests PRIVATE GRASPSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(unit_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
-
-# Off-screen rendering (OSMesa): its own executable so it can be run alone (ctest -L render).
-add_executable(render_tests unit/render_test.cpp)
-target_link_libraries(render_tests PRIVATE graspsim::planner graspsim::sim GTest::gtest_main)
-target_compile_definitions(render_tests PRIVATE GRASPSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(render_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} PROPERTIES LABELS render DISCOVERY_TIMEOUT 60)
-
-# Physics validation (Bullet dynamics): its own executable, label physics (ctest -L physics).
-add_executable(physics_tests
+# Off-screen rendering (OSMesa) and physics validation (Bullet dynamics) run alone with
+# ctest -L render / -L physics.
+graspsim_add_gtest(render_tests render unit/render_test.cpp)
+graspsim_add_gtest(physics_tests physics
   physics/basic_physics_test.cpp
   physics/decomposition_test.cpp
   physics/tracking_test.cpp
   physics/lift_test.cpp
 )
-target_link_libraries(physics_tests PRIVATE graspsim::planner graspsim::sim GTest::gtest_main)
-target_compile_definitions(physics_tests PRIVATE GRASPSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(physics_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} PROPERTIES LABELS physics DISCOVERY_TIMEOUT 60)
 
 add_executable(e2e_tests e2e/cli_test.cpp)
 target_link_libraries(e2e_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)

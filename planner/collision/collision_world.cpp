@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/bisection.h"
 #include "core/error.h"
 
 namespace graspsim {
@@ -517,21 +518,8 @@ bool CollisionWorld::isEdgeValid(const JointGroup& group, const Eigen::VectorXd&
                                  double resolution) {
   const double span = (q1 - q0).cwiseAbs().maxCoeff();
   const int n = std::max(1, static_cast<int>(std::ceil(span / resolution)));
-  // Bisection order: the end point first, then midpoints of ever finer levels (each point once).
-  if (!isValid(group, q1)) return false;
-  std::vector<std::pair<int, int>> intervals{{0, n}};
-  while (!intervals.empty()) {
-    std::vector<std::pair<int, int>> next;
-    for (const auto& [a, b] : intervals) {
-      if (b - a < 2) continue;
-      const int mid = (a + b) / 2;
-      if (!isValid(group, q0 + (q1 - q0) * (static_cast<double>(mid) / n))) return false;
-      next.emplace_back(a, mid);
-      next.emplace_back(mid, b);
-    }
-    intervals.swap(next);
-  }
-  return true;
+  return allValidInBisectionOrder(
+      n, [&](int k) { return isValid(group, k == n ? q1 : Eigen::VectorXd(q0 + (q1 - q0) * (static_cast<double>(k) / n))); });
 }
 
 CollisionWorld::SurfaceQuery CollisionWorld::closestObjectPoint(const Eigen::Vector3d& p_W) const {

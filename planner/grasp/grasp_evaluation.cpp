@@ -8,8 +8,7 @@ GraspEvaluator::GraspEvaluator(const Scene& scene, const GraspEvaluationOptions&
     : options_(options), X_OW_(scene.object.X_WO.inverse()) {
   const TriangleMesh& mesh = *scene.object.mesh;
   frame_.com = scene.object.com_O;
-  frame_.length = 0.0;
-  for (const auto& v : mesh.vertices) frame_.length = std::max(frame_.length, (v - frame_.com).norm());
+  frame_.length = objectLength(mesh, frame_.com);
   if (frame_.length <= 0.0) throw Error(scene.source, "object: degenerate mesh");
   pyramid_.mu = scene.object.friction;
   pyramid_.sides = options.cone_sides;

@@ -32,7 +32,7 @@ struct GraspScore {
 class GraspEvaluator {
  public:
   /// Computes (or takes from `cache`) the object's ε′. The object frame: the scene's centre of
-  /// mass and λ = the largest distance of a planner-mesh vertex from it.
+  /// mass and λ = objectLength() of the planner mesh about it.
   GraspEvaluator(const Scene& scene, const GraspEvaluationOptions& options, OwsCache& cache);
   /// Scores world-frame contacts (object surface points, outward normals).
   GraspScore score(const std::vector<GraspContactPoint>& contacts) const;

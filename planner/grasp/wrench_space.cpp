@@ -552,16 +552,19 @@ void validateObjectFrame(const ObjectFrame& frame) {
   }
 }
 
+double objectLength(const TriangleMesh& mesh, const Eigen::Vector3d& com) {
+  // Only vertices used by a triangle count.
+  double r2 = 0.0;
+  for (const auto& t : mesh.triangles)
+    for (int k = 0; k < 3; ++k) r2 = std::max(r2, (mesh.vertices[t[k]] - com).squaredNorm());
+  return std::sqrt(r2);
+}
+
 ObjectFrame objectFrameFromMesh(const TriangleMesh& mesh) {
   if (mesh.empty()) throw Error("mesh", "has no triangles");
   ObjectFrame frame;
   frame.com = mesh.solidCentroid();
-  // Only vertices used by a triangle count.
-  double r2 = 0.0;
-  for (const auto& t : mesh.triangles) {
-    for (int k = 0; k < 3; ++k) r2 = std::max(r2, (mesh.vertices[t[k]] - frame.com).squaredNorm());
-  }
-  frame.length = std::sqrt(r2);
+  frame.length = objectLength(mesh, frame.com);
   if (!frame.com.allFinite() || !std::isfinite(frame.length) || frame.length <= 0.0) {
     throw Error("mesh", "degenerate: no vertex away from its centroid");
   }

@@ -80,6 +80,9 @@ struct ObjectFrame {
 /// triangles or all its vertices coincide with com.
 ObjectFrame objectFrameFromMesh(const TriangleMesh& mesh);
 
+/// lambda for a given centre of mass: the largest distance of a vertex used by a triangle from com.
+double objectLength(const TriangleMesh& mesh, const Eigen::Vector3d& com);
+
 /// Linearised Coulomb friction cone.
 struct FrictionPyramid {
   double mu = 0.5;  ///< friction coefficient >= 0 (from the object's friction in the scene)

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <functional>
 
+#include "core/bisection.h"
 #include "core/error.h"
 
 namespace graspsim {
@@ -96,21 +97,8 @@ int MotionValidator::edgeChecks(const Eigen::VectorXd& q0, const Eigen::VectorXd
 
 bool MotionValidator::isEdgeValid(const Eigen::VectorXd& q0, const Eigen::VectorXd& q1) {
   const int n = edgeChecks(q0, q1);
-  if (!isValid(q1)) return false;
-  // Midpoints level by level: a collision somewhere along the edge is usually found early.
-  std::vector<std::pair<int, int>> intervals{{0, n}}, next;
-  while (!intervals.empty()) {
-    next.clear();
-    for (const auto& [a, b] : intervals) {
-      if (b - a < 2) continue;
-      const int mid = (a + b) / 2;
-      if (!isValid(q0 + (q1 - q0) * (static_cast<double>(mid) / n))) return false;
-      next.emplace_back(a, mid);
-      next.emplace_back(mid, b);
-    }
-    intervals.swap(next);
-  }
-  return true;
+  return allValidInBisectionOrder(
+      n, [&](int k) { return isValid(k == n ? q1 : Eigen::VectorXd(q0 + (q1 - q0) * (static_cast<double>(k) / n))); });
 }
 
 }  // namespace graspsim

@@ -42,9 +42,7 @@ TEST_P(EveryScene, LoadsWithAFreeStartAndARestingObject) {
   const TriangleMesh obj = scene->object.mesh->transformed(scene->object.X_WO);
   const TriangleMesh sup = support.shape.toMesh().transformed(support.X_WB);
   const Eigen::AlignedBox3d ob = obj.bounds();
-  const Eigen::AlignedBox3d sb = support.shape.type == Shape::Type::Box
-                                     ? sup.bounds()
-                                     : Eigen::AlignedBox3d(sup.bounds());
+  const Eigen::AlignedBox3d sb = sup.bounds();
   if (support.shape.type == Shape::Type::Box && support.X_WB.linear().isIdentity(1e-12)) {
     EXPECT_NEAR(ob.min().z(), sb.max().z(), 5e-4) << "object bottom vs support top";
     const Eigen::Vector3d com = scene->object.X_WO * scene->object.com_O;
