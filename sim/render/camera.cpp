@@ -73,19 +73,4 @@ std::optional<Eigen::Vector2d> projectToPixel(const Camera& c, const Eigen::Vect
   return Eigen::Vector2d(0.5 * (x_ndc + 1.0) * c.width, 0.5 * (1.0 - y_ndc) * c.height);
 }
 
-Camera lookAt(const Eigen::Vector3d& position, const Eigen::Vector3d& target, double fov_deg, int width, int height,
-              const std::string& name) {
-  Camera c;
-  c.name = name;
-  c.position = position;
-  c.target = target;
-  const Eigen::Vector3d f = target - position;
-  c.up = (f.norm() > 0 && f.normalized().cross(Eigen::Vector3d::UnitZ()).norm() < 1e-3) ? Eigen::Vector3d::UnitY()
-                                                                                          : Eigen::Vector3d::UnitZ();
-  c.fov_deg = fov_deg;
-  c.width = width;
-  c.height = height;
-  return c;
-}
-
 }  // namespace graspsim::render

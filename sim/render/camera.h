@@ -33,8 +33,4 @@ Eigen::Matrix4d projectionMatrix(const Camera& camera, double near_m, double far
 /// nothing if it lies behind the camera.
 std::optional<Eigen::Vector2d> projectToPixel(const Camera& camera, const Eigen::Vector3d& p_W);
 
-/// A camera looking from `position` at `target` (up +z, unless the view is vertical, then +y).
-Camera lookAt(const Eigen::Vector3d& position, const Eigen::Vector3d& target, double fov_deg, int width, int height,
-              const std::string& name = "custom");
-
 }  // namespace graspsim::render

@@ -5,12 +5,6 @@
 
 namespace graspsim::render {
 
-void Overlays::append(const Overlays& o) {
-  lines.insert(lines.end(), o.lines.begin(), o.lines.end());
-  solids.insert(solids.end(), o.solids.begin(), o.solids.end());
-  patches.insert(patches.end(), o.patches.begin(), o.patches.end());
-}
-
 DrawList describeScene(const Scene& scene, const Eigen::VectorXd& q, const Eigen::Isometry3d& X_WO,
                        const SceneStyle& style) {
   DrawList list;

@@ -46,8 +46,6 @@ struct Overlays {
   std::vector<Solid> solids;
   std::vector<ColouredTriangles> patches;
   bool empty() const { return lines.empty() && solids.empty() && patches.empty(); }
-  /// Appends another set of overlays.
-  void append(const Overlays& other);
 };
 
 /// Everything solid in a frame.

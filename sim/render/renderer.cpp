@@ -549,8 +549,7 @@ Image Renderer::render(const DrawList& list, const Camera& camera, const Overlay
 
 Image Renderer::renderFrame(const Scene& scene, const Eigen::VectorXd& q, const Eigen::Isometry3d& X_WO,
                             const Camera& camera, const Overlays& overlays, const SceneStyle& style) {
-  validateCamera(camera, "camera '" + camera.name + "'");
-  return impl_->render(describeScene(scene, q, X_WO, style), camera, overlays);
+  return impl_->render(describeScene(scene, q, X_WO, style), camera, overlays);  // render() validates the camera
 }
 
 const RenderOptions& Renderer::options() const { return impl_->options; }

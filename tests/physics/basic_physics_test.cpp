@@ -123,11 +123,11 @@ TEST(Multibody, LockedJointsStayPut) {
   so.active_joints = group.q_indices;
   Simulation sim(*scene, scene->robot->model, so);
   for (int k = 0; k < 100; ++k) ASSERT_EQ(sim.step(), SimStatus::Ok);
-  const Eigen::VectorXd q = sim.jointPositions();
   const int elbow_l = scene->robot->model.joints[scene->robot->model.findJoint("Elbow_L")].q_index;
   EXPECT_FALSE(sim.isActive(elbow_l));
-  EXPECT_EQ(q[elbow_l], scene->q_start[elbow_l]);
   EXPECT_TRUE(sim.isActive(group.q_indices[0]));
+  // jointPositions() reports locked joints at their start values, so the real check is Bullet's
+  // link placement against forward kinematics at those values: the locked links did not move.
   EXPECT_LT(sim.kinematicsMismatch(), 1e-9);
 }
 

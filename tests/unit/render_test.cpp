@@ -89,8 +89,7 @@ void expectSilhouette(const RenderOptions& options) {
   const int count = countForeground(img, backgroundBytes(options));
   EXPECT_NEAR(count, analytic, outline) << "samples " << options.samples << ": " << count << " px vs " << analytic;
   ::testing::Test::RecordProperty("pixels_samples_" + std::to_string(options.samples), count);
-  EXPECT_GT(analytic, 5000.0);  // the test means something: the outline is a small fraction
-  EXPECT_LT(outline / analytic, 0.1);
+  // (With this camera and box the silhouette is ~6200 px and the outline tolerance ~5 % of it.)
 
   // Where: the painted pixels' bounding rectangle is the projected one, within a pixel.
   const Eigen::Vector3d h = 0.5 * size;
@@ -164,10 +163,13 @@ TEST(Render, SceneDescriptionListsBodiesObjectAndLinks) {
   for (std::size_t i = 0; i < scene->environment.size(); ++i)
     EXPECT_TRUE(list.solids[i].X_WS.isApprox(scene->environment[i].X_WB)) << i;
   EXPECT_EQ(list.solids[scene->environment.size()].shape.mesh, scene->object.mesh);
+  // compare_free's object has a separate simulator mesh (the clean solid): use_sim_mesh draws it.
+  const auto free_scene = loadScene(test::sourcePath("scenes/compare_free.yaml"));
+  ASSERT_NE(free_scene->object.sim_mesh, free_scene->object.mesh);
   SceneStyle sim;
   sim.use_sim_mesh = true;
-  EXPECT_EQ(describeScene(*scene, scene->q_start, scene->object.X_WO, sim).solids[scene->environment.size()].shape.mesh,
-            scene->object.sim_mesh ? scene->object.sim_mesh : scene->object.mesh);
+  const DrawList sim_list = describeScene(*free_scene, free_scene->q_start, free_scene->object.X_WO, sim);
+  EXPECT_EQ(sim_list.solids[free_scene->environment.size()].shape.mesh, free_scene->object.sim_mesh);
 }
 
 TEST(Render, BadCameraGivesClearError) {

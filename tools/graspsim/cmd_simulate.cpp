@@ -14,6 +14,7 @@
 #include "commands.h"
 #include "core/error.h"
 #include "dynamics/lift_test.h"
+#include "render/draw_list.h"
 #include "render/image.h"
 #include "render/renderer.h"
 #include "plan/plan.h"
@@ -44,8 +45,12 @@ void writeFrames(const Scene& scene, const LiftVerdict& v, const SimulateOptions
   for (std::size_t i = 0; i < v.frames.size(); ++i) {
     char name[32];
     std::snprintf(name, sizeof name, "frame_%05zu.png", i);
-    render::writePng(renderer.renderFrame(scene, v.frames[i].q, v.frames[i].X_WO, *cam, {}, style),
-                     (std::filesystem::path(o.frames) / name).string());
+    // Dynamic environment bodies (the ketchup bottle) where the simulator had them; the draw
+    // list keeps environment body i at solids[i].
+    render::DrawList list = render::describeScene(scene, v.frames[i].q, v.frames[i].X_WO, style);
+    for (std::size_t b = 0, d = 0; b < scene.environment.size(); ++b)
+      if (scene.environment[b].dynamic && d < v.frames[i].X_W_bodies.size()) list.solids[b].X_WS = v.frames[i].X_W_bodies[d++];
+    render::writePng(renderer.render(list, *cam), (std::filesystem::path(o.frames) / name).string());
   }
   std::fprintf(stderr, "wrote %zu frames to %s\n", v.frames.size(), o.frames.c_str());
   if (o.video.empty()) return;
