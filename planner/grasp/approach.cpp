@@ -1,6 +1,7 @@
 #include "grasp/approach.h"
 
 #include <Eigen/SVD>
+#include <algorithm>
 #include <cmath>
 
 #include "core/math.h"
@@ -30,6 +31,57 @@ Eigen::Isometry3d graspingPose(const Eigen::Isometry3d& X_WG, const Eigen::Vecto
   X.translation() = p_target_W;
   return X;
 }
+
+namespace {
+
+/// dq = J⁺ e by the damped SVD pseudo-inverse.
+Eigen::VectorXd dampedSolve(const Eigen::MatrixXd& J, const Eigen::Matrix<double, 6, 1>& e, double damping) {
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(J, Eigen::ComputeThinU | Eigen::ComputeThinV);
+  const Eigen::VectorXd s = svd.singularValues();
+  const Eigen::VectorXd s_inv = s.array() / (s.array().square() + damping * damping);
+  return svd.matrixV() * s_inv.asDiagonal() * (svd.matrixU().transpose() * e);
+}
+
+/// One step q -> q_next within [lower, upper]. Without clamping, false when q + J⁺e leaves the
+/// limits. With clamping, joints that would cross a limit are set onto it and their columns
+/// removed, and the rest of the error is solved again by the other joints (at most n rounds,
+/// each locks at least one joint); false when the clamped step does not reduce the error.
+bool limitedStep(const Eigen::MatrixXd& J, const Eigen::Matrix<double, 6, 1>& e, const Eigen::VectorXd& q,
+                 const Eigen::VectorXd& lower, const Eigen::VectorXd& upper, const ApproachOptions& o,
+                 Eigen::VectorXd& q_next) {
+  const auto outside = [&](const Eigen::VectorXd& x) {
+    return (x.array() < lower.array()).any() || (x.array() > upper.array()).any();
+  };
+  q_next = q + dampedSolve(J, e, o.damping);
+  if (!outside(q_next)) return true;
+  if (!o.clamp_joint_limits) return false;
+  const Eigen::Index n = q.size();
+  Eigen::MatrixXd J_free = J;
+  Eigen::VectorXd dq_locked = Eigen::VectorXd::Zero(n);
+  std::vector<bool> locked(static_cast<std::size_t>(n), false);
+  for (Eigen::Index round = 0; round < n; ++round) {
+    const Eigen::VectorXd dq = dq_locked + dampedSolve(J_free, e - J * dq_locked, o.damping);
+    bool crossed = false;
+    for (Eigen::Index i = 0; i < n; ++i) {
+      if (locked[i]) continue;
+      const double target = q[i] + dq[i];
+      if (target < lower[i] || target > upper[i]) {
+        locked[i] = true;
+        dq_locked[i] = std::clamp(target, lower[i], upper[i]) - q[i];
+        J_free.col(i).setZero();
+        crossed = true;
+      }
+    }
+    if (!crossed) {
+      q_next = (q + dq).cwiseMax(lower).cwiseMin(upper);
+      // Progress test: the linearised error must shrink, else the limits block this direction.
+      return (e - J * (q_next - q)).norm() < e.norm() * (1.0 - 1e-3);
+    }
+  }
+  return false;
+}
+
+}  // namespace
 
 ApproachResult approachTarget(MotionValidator& validator, int gcp_frame, const Eigen::VectorXd& q_start,
                               const Eigen::Isometry3d& X_WT, const ApproachOptions& o) {
@@ -63,17 +115,13 @@ ApproachResult approachTarget(MotionValidator& validator, int gcp_frame, const E
     Eigen::Matrix<double, 6, 1> e;
     e << scale * dp, scale * dr;
     const Eigen::MatrixXd J = frameJacobian(model, state, group, gcp_frame);
-    const Eigen::JacobiSVD<Eigen::MatrixXd> svd(J, Eigen::ComputeThinU | Eigen::ComputeThinV);
-    const Eigen::VectorXd s = svd.singularValues();
-    const Eigen::VectorXd s_inv = s.array() / (s.array().square() + o.damping * o.damping);
-    const Eigen::VectorXd dq = svd.matrixV() * s_inv.asDiagonal() * (svd.matrixU().transpose() * e);
-    if (dq.norm() < 1e-9) {
-      out.status = ApproachStatus::Stuck;
+    Eigen::VectorXd q_next;
+    if (!limitedStep(J, e, q, lower, upper, o, q_next)) {
+      out.status = ApproachStatus::JointLimit;
       return out;
     }
-    const Eigen::VectorXd q_next = q + dq;
-    if ((q_next.array() < lower.array()).any() || (q_next.array() > upper.array()).any()) {
-      out.status = ApproachStatus::JointLimit;
+    if ((q_next - q).norm() < 1e-9) {
+      out.status = ApproachStatus::Stuck;
       return out;
     }
     if (!validator.isEdgeValid(q, q_next)) {

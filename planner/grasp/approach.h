@@ -6,9 +6,17 @@
 // Step: e = [p_goal - p; rotation vector of R_goal R^T] (world frame), scaled by one common
 // factor so that |translation| <= max_translation and |rotation| <= max_rotation; then
 // dq = J^+ e with J the GCP's 6 x n geometric Jacobian and J^+ its damped SVD pseudo-inverse
-// (singular values s -> s / (s^2 + damping^2)). The new configuration must be within the joint
-// limits and valid, and so must the edge to it (MotionValidator), else the movement stops.
-// It also stops when the pose error stops shrinking or after max_steps.
+// (singular values s -> s / (s^2 + damping^2)). The new configuration must be valid, and so
+// must the edge to it (MotionValidator), else the movement stops. It also stops when the pose
+// error stops shrinking or after max_steps.
+//
+// Joint limits: the authors' step ends the whole movement as soon as one joint would leave its
+// range. Uniform C-space sampling puts many tree nodes near some limit, so most approaches then
+// end after a few steps, far from the object (measured on an open scene: 3 in 4 approaches).
+// With clamp_joint_limits (default) the joints that would cross a limit stop at it and the
+// remaining joints solve the rest of the step again (the clamping loop of joint-limit-aware
+// differential IK); the movement ends with JointLimit only when the clamped step no longer
+// reduces the pose error.
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -26,12 +34,13 @@ struct ApproachOptions {
   double reached_position = 0.001;            ///< m: target reached
   double reached_rotation = 2.0 * M_PI / 180.0;  ///< rad: target reached
   double max_error_growth = 0.02;             ///< m: stop if the position error grows this much over its best
+  bool clamp_joint_limits = true;             ///< false: the authors' rule, any limit crossing ends the movement
 };
 
 enum class ApproachStatus {
   Reached,     ///< the GCP reached the target pose without contact
   Collision,   ///< the next step would collide (the hand touched the object or an obstacle)
-  JointLimit,  ///< the next step leaves the joint limits
+  JointLimit,  ///< the next step leaves the joint limits (with clamping: no joint left that helps)
   Stuck,       ///< the pose error stopped shrinking (singularity, local minimum)
   MaxSteps,
 };

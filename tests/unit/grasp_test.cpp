@@ -113,6 +113,40 @@ TEST(Approach, JacobianStepsReachAFreeSpaceTarget) {
   EXPECT_GE(r.path.size(), 9u);
 }
 
+/// A joint at its limit whose motion the target asks for: the authors' rule ends the approach
+/// at once; with clamping the joint stays at its limit and the other six reach the target.
+TEST(Approach, ClampingAtAJointLimitStillReachesTheTarget) {
+  const auto scene = loadScene(sourcePath("scenes/reference_can.yaml"));
+  CollisionWorld world(scene);
+  const HandSpec& hand = scene->robot->requireHand("left", "t");
+  const JointGroup& g = scene->groupForHand("left");
+  const RobotModel& m = scene->robot->model;
+  const int j = m.findJoint("Underarm_L");
+  ASSERT_GE(j, 0);
+  const int k = m.joints[j].q_index;
+  Eigen::VectorXd q0 = scene->q_start;
+  q0[k] = m.upperLimits()[k];
+  ASSERT_TRUE(world.check(q0).valid);
+  MotionValidator v(world, g, 0.005);
+  // Target: the GCP pose with that joint 0.15 rad beyond its limit.
+  RobotState s;
+  s.q = q0;
+  s.q[k] += 0.15;
+  updateKinematics(m, scene->X_WR, s);
+  const Eigen::Isometry3d X_WT = framePose(m, s, hand.gcp_frame);
+  ApproachOptions authors;
+  authors.clamp_joint_limits = false;
+  EXPECT_EQ(approachTarget(v, hand.gcp_frame, g.gather(q0), X_WT, authors).status, ApproachStatus::JointLimit);
+  const ApproachResult r = approachTarget(v, hand.gcp_frame, g.gather(q0), X_WT);
+  ASSERT_EQ(r.status, ApproachStatus::Reached) << toString(r.status);
+  const Eigen::VectorXd lower = g.gather(m.lowerLimits()), upper = g.gather(m.upperLimits());
+  for (const auto& q : r.path) {
+    EXPECT_TRUE((q.array() >= lower.array()).all() && (q.array() <= upper.array()).all());
+  }
+  // The first step wanted to push the joint outward: it was held exactly at its limit.
+  EXPECT_DOUBLE_EQ(v.fullConfiguration(r.path.front())[k], m.upperLimits()[k]);
+}
+
 /// A cylinder (r 25 mm) placed in the open left hand at the start configuration, axis along
 /// the finger-joint axes, 20 mm beyond the GCP toward the fingertips.
 std::shared_ptr<Scene> cylinderInHand() {
