@@ -12,6 +12,7 @@ add_executable(graspsim
   graspsim/cmd_quality.cpp
   graspsim/cmd_simulate.cpp
   graspsim/cmd_run.cpp
+  graspsim/replay_frames.cpp
 )
 target_compile_definitions(graspsim PRIVATE GRASPSIM_VERSION="${PROJECT_VERSION}")
 target_link_libraries(graspsim PRIVATE graspsim::planner graspsim::sim CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -195,6 +195,23 @@ TEST(Cli, SimulateAPlannedGrasp) {
   EXPECT_EQ(other.errLines(), 1) << other.err;
 }
 
+/// The main job: plan, validate, simulate, frames and the summary picture in one go. The
+/// iteration budget makes the plan independent of the machine's speed.
+TEST(Cli, RunWritesPlanVerdictFramesAndSummary) {
+  const auto dir = scratch();
+  const CliRun r = graspsim("run " + q(src("scenes/compare_free.yaml")) + " --seed 3 --timeout 0 --iterations 4000 --fps 2 --out " +
+                            q(dir.string()) + " --frames " + q((dir / "frames").string()) + " --summary " +
+                            q((dir / "summary.png").string()));
+  ASSERT_TRUE(r.code == 0 || r.code == 1) << r.out << r.err;
+  ASSERT_EQ(nlohmann::json::parse(slurp(dir / "plan.json"))["status"], "success") << r.out;
+  const auto verdict = nlohmann::json::parse(slurp(dir / "verdict.json"));
+  EXPECT_EQ(r.code == 0, verdict["held"].get<bool>()) << r.out;
+  int frames = 0;
+  for (const auto& e : std::filesystem::directory_iterator(dir / "frames")) frames += e.path().extension() == ".png";
+  EXPECT_GE(frames, 10);  // 2 per simulated second; the replay lasts longer than the 5 s of close, lift and hold
+  EXPECT_GT(std::filesystem::file_size(dir / "summary.png"), 1000u);
+}
+
 TEST(Cli, BadInputGivesOneLineAndExitCode2) {
   const auto dir = scratch();
   const std::string scene = q(src("scenes/kitchen_drawer_cup.yaml"));

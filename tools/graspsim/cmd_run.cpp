@@ -1,6 +1,8 @@
-// graspsim run SCENE [--seed N] [--timeout S] [--min-quality Q] [--out DIR]: plan with
-// Grasp-RRT, validate the plan, replay it in Bullet, and write DIR/plan.json and
-// DIR/verdict.json. Exit 0 when a valid plan's grasp held, 1 otherwise (no plan, invalid, dropped).
+// graspsim run SCENE [--seed N] [--timeout S] [--iterations N] [--min-quality Q] [--out DIR] [--frames DIR]
+//              [--summary FILE.png]: plan with Grasp-RRT, validate the plan, replay it in Bullet,
+// and write DIR/plan.json and DIR/verdict.json; optionally the replay as PNG frames and one
+// picture of the plan with the paper's overlays (of the search alone when no grasp was found).
+// Exit 0 when a valid plan's grasp held, 1 otherwise (no plan, invalid, dropped).
 
 #include <filesystem>
 #include <fstream>
@@ -13,20 +15,46 @@
 #include "dynamics/lift_test.h"
 #include "plan_checks.h"
 #include "planners/grasp_rrt.h"
+#include "render/plan_overlays.h"
+#include "render/renderer.h"
+#include "replay_frames.h"
 #include "scene/scene.h"
 
 namespace graspsim::cli {
 namespace {
 
 struct RunOptions {
-  std::string scene, out = "out/run";
+  std::string scene, out = "out/run", summary;
   unsigned long long seed = 1;
   double timeout = 10.0, min_quality = 0.0;
+  long iterations = 0;
+  FrameOutput frames;
 };
 
+/// The plan in one picture: the grasp with tree, approach movements, paths, friction cones and
+/// the ApproachSphere; without a grasp, the start with the search alone.
+void writeSummary(const Scene& scene, const Plan& plan, const RunOptions& o, const std::string& plan_file) {
+  using render::Overlay;
+  const bool grasp = plan.success();
+  const std::vector<Overlay> overlays = grasp ? std::vector<Overlay>{Overlay::Tree, Overlay::Approach, Overlay::Path,
+                                                                     Overlay::Cones, Overlay::Sphere}
+                                              : std::vector<Overlay>{Overlay::Tree, Overlay::Approach, Overlay::Sphere};
+  const Camera* cam = scene.findCamera(o.frames.camera);
+  if (!cam) throw Error("--camera", "scene '" + scene.name + "' has no camera '" + o.frames.camera + "'");
+  const Eigen::VectorXd q =
+      render::planConfiguration(scene, plan, grasp ? render::PlanState::Grasp : render::PlanState::Start, plan_file);
+  render::Renderer renderer;
+  render::writePng(renderer.renderFrame(scene, q, scene.object.X_WO, *cam, render::planOverlays(scene, plan, overlays, plan_file)),
+                   o.summary);
+  std::cout << "summary: " << (grasp ? "grasp" : "start") << " with the search overlays -> " << o.summary << '\n';
+}
+
 int runRun(const RunOptions& o) {
-  if (!(o.timeout > 0.0)) throw Error("--timeout", "must be positive");
+  if (!(o.timeout >= 0.0)) throw Error("--timeout", "must be >= 0 (0: none)");
+  if (o.iterations < 0) throw Error("--iterations", "must be >= 0 (0: unlimited)");
+  if (o.timeout == 0.0 && o.iterations == 0) throw Error("--timeout", "0 needs an --iterations budget");
   if (!(o.min_quality >= 0.0)) throw Error("--min-quality", "must be >= 0");
+  checkFrameOutput(o.frames);
   const auto scene = loadScene(o.scene);
   std::filesystem::create_directories(o.out);
   const std::string plan_file = (std::filesystem::path(o.out) / "plan.json").string();
@@ -34,24 +62,29 @@ int runRun(const RunOptions& o) {
 
   GraspRrtOptions rrt;
   rrt.timeout_s = o.timeout;
+  rrt.max_iterations = o.iterations;
   rrt.evaluation.min_quality = o.min_quality;
   rrt.record_search = true;
   const Plan plan = planGraspRrt(scene, rrt, o.seed);
   savePlan(plan, plan_file);
   std::cout << std::fixed << std::setprecision(3) << "plan: " << plan.status << " in " << plan.stats.total_time_s << " s -> "
             << plan_file << '\n';
+  if (!o.summary.empty()) writeSummary(*scene, plan, o, plan_file);
   if (!plan.success()) return 1;
 
   const std::vector<std::string> problems = planProblems(scene, plan, 0.002, plan_file);
   std::cout << "validate: " << (problems.empty() ? "valid" : problems.front()) << '\n';
   if (!problems.empty()) return 1;
 
-  const LiftVerdict v = runLiftTest(*scene, plan, {}, plan_file);
+  LiftTestOptions lift;
+  if (!o.frames.dir.empty()) lift.record_interval = 1.0 / o.frames.fps;
+  const LiftVerdict v = runLiftTest(*scene, plan, lift, plan_file);
   std::ofstream f(verdict_file);
   if (!f) throw Error(verdict_file, "cannot open for writing");
   f << verdictToJson(v) << '\n';
   std::cout << "simulate: " << (v.held ? "HELD" : "DROPPED") << " (" << v.reason << ", rise " << v.rise_m << " m, slip " << v.slip_m
             << " m) -> " << verdict_file << '\n';
+  if (!o.frames.dir.empty()) writeReplayFrames(*scene, v, o.frames, "run");
   return v.held ? 0 : 1;
 }
 
@@ -62,9 +95,15 @@ void addRunCommand(CLI::App& root, int& exit_code) {
   CLI::App* sub = root.add_subcommand("run", "Plan, validate and simulate in one go; writes plan.json and verdict.json");
   sub->add_option("scene", o->scene, "Scene file")->required();
   sub->add_option("--seed", o->seed, "Random seed")->capture_default_str();
-  sub->add_option("--timeout", o->timeout, "Planning time-out (s)")->capture_default_str();
+  sub->add_option("--timeout", o->timeout, "Planning time-out (s; 0: none, needs --iterations)")->capture_default_str();
+  sub->add_option("--iterations", o->iterations, "Planning iteration budget (0: unlimited)")->capture_default_str();
   sub->add_option("--min-quality", o->min_quality, "Minimum grasp quality")->capture_default_str();
   sub->add_option("--out", o->out, "Output directory")->capture_default_str();
+  sub->add_option("--frames", o->frames.dir, "Render the replay into DIR/frame_00000.png ...");
+  sub->add_option("--fps", o->frames.fps, "Frames per simulated second for --frames")->capture_default_str();
+  sub->add_option("--camera", o->frames.camera, "Scene camera for --frames and --summary")->capture_default_str();
+  sub->add_option("--video", o->frames.video, "Encode the frames as FILE.mp4 with ffmpeg (when installed)");
+  sub->add_option("--summary", o->summary, "Render the plan with its search overlays into FILE.png");
   sub->callback([o, &exit_code] { exit_code = runRun(*o); });
 }
 

@@ -4,7 +4,6 @@
 // another scene, unknown joints, waypoints of the wrong width: one line naming file and field).
 
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -12,11 +11,9 @@
 
 #include "cli_util.h"
 #include "commands.h"
+#include "replay_frames.h"
 #include "core/error.h"
 #include "dynamics/lift_test.h"
-#include "render/draw_list.h"
-#include "render/image.h"
-#include "render/renderer.h"
 #include "plan/plan.h"
 #include "scene/scene.h"
 
@@ -30,40 +27,8 @@ struct SimulateOptions {
   double hold_time = LiftTestOptions{}.hold_time;
   double record_interval = 1.0 / 30.0;
   std::string preshape;
-  std::string frames, video, camera = "front";
-  double fps = 30.0;
+  FrameOutput frames;
 };
-
-/// Renders the recorded frames as DIR/frame_00000.png ... and optionally encodes a video.
-void writeFrames(const Scene& scene, const LiftVerdict& v, const SimulateOptions& o) {
-  const Camera* cam = scene.findCamera(o.camera);
-  if (!cam) throw Error("--camera", "scene '" + scene.name + "' has no camera '" + o.camera + "'");
-  std::filesystem::create_directories(o.frames);
-  render::Renderer renderer;
-  render::SceneStyle style;
-  style.use_sim_mesh = true;  // the solid the simulator moves
-  for (std::size_t i = 0; i < v.frames.size(); ++i) {
-    char name[32];
-    std::snprintf(name, sizeof name, "frame_%05zu.png", i);
-    // Dynamic environment bodies (the ketchup bottle) where the simulator had them; the draw
-    // list keeps environment body i at solids[i].
-    render::DrawList list = render::describeScene(scene, v.frames[i].q, v.frames[i].X_WO, style);
-    for (std::size_t b = 0, d = 0; b < scene.environment.size(); ++b)
-      if (scene.environment[b].dynamic && d < v.frames[i].X_W_bodies.size()) list.solids[b].X_WS = v.frames[i].X_W_bodies[d++];
-    render::writePng(renderer.render(list, *cam), (std::filesystem::path(o.frames) / name).string());
-  }
-  std::fprintf(stderr, "wrote %zu frames to %s\n", v.frames.size(), o.frames.c_str());
-  if (o.video.empty()) return;
-  if (std::system("command -v ffmpeg >/dev/null 2>&1") != 0) {
-    std::fprintf(stderr, "graspsim simulate: --video needs ffmpeg, which is not installed (apt-get install ffmpeg); the frames are in %s\n",
-                 o.frames.c_str());
-    return;
-  }
-  const std::string cmd = "ffmpeg -loglevel error -y -framerate " + std::to_string(o.fps) + " -i '" + o.frames +
-                          "/frame_%05d.png' -pix_fmt yuv420p '" + o.video + "'";
-  if (std::system(cmd.c_str()) != 0) throw Error("--video", "ffmpeg failed to write " + o.video);
-  std::fprintf(stderr, "wrote %s\n", o.video.c_str());
-}
 
 int runSimulate(const SimulateOptions& o) {
   if (!(o.grip_torque > 0.0)) throw Error("--grip-torque", "must be positive");
@@ -75,9 +40,8 @@ int runSimulate(const SimulateOptions& o) {
   lo.grip_torque = o.grip_torque;
   lo.hold_time = o.hold_time;
   lo.preshape = o.preshape;
-  if (!(o.fps > 0.0 && o.fps <= 240.0)) throw Error("--fps", "must lie in (0, 240]");
-  if (!o.video.empty() && o.frames.empty()) throw Error("--video", "needs --frames DIR for the images");
-  lo.record_interval = !o.frames.empty() ? 1.0 / o.fps : (o.out.empty() ? 0.0 : o.record_interval);
+  checkFrameOutput(o.frames);
+  lo.record_interval = !o.frames.dir.empty() ? 1.0 / o.frames.fps : (o.out.empty() ? 0.0 : o.record_interval);
   const LiftVerdict v = runLiftTest(*scene, plan, lo, o.plan);
 
   if (!o.out.empty()) {
@@ -91,7 +55,7 @@ int runSimulate(const SimulateOptions& o) {
     if (!g) throw Error(frames.string(), "cannot open for writing");
     g << verdictToJson(v, true) << '\n';
   }
-  if (!o.frames.empty()) writeFrames(*scene, v, o);
+  if (!o.frames.dir.empty()) writeReplayFrames(*scene, v, o.frames, "simulate");
   if (o.json) {
     std::cout << verdictToJson(v) << '\n';
   } else {
@@ -116,10 +80,10 @@ void addSimulateCommand(CLI::App& root, int& exit_code) {
   sub->add_option("--grip-torque", o->grip_torque, "Finger motor torque in N m")->capture_default_str();
   sub->add_option("--hold", o->hold_time, "Hold time in s")->capture_default_str();
   sub->add_option("--preshape", o->preshape, "Hand preshape during the approach (default: the plan's, else the hand's first)");
-  sub->add_option("--frames", o->frames, "Render the replay into DIR/frame_00000.png ...");
-  sub->add_option("--fps", o->fps, "Frames per simulated second for --frames")->capture_default_str();
-  sub->add_option("--camera", o->camera, "Scene camera for --frames")->capture_default_str();
-  sub->add_option("--video", o->video, "Encode the frames as FILE.mp4 with ffmpeg (when installed)");
+  sub->add_option("--frames", o->frames.dir, "Render the replay into DIR/frame_00000.png ...");
+  sub->add_option("--fps", o->frames.fps, "Frames per simulated second for --frames")->capture_default_str();
+  sub->add_option("--camera", o->frames.camera, "Scene camera for --frames")->capture_default_str();
+  sub->add_option("--video", o->frames.video, "Encode the frames as FILE.mp4 with ffmpeg (when installed)");
   sub->callback([o, &exit_code] { exit_code = runSimulate(*o); });
 }
 

@@ -1,0 +1,49 @@
+#include "replay_frames.h"
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+
+#include "core/error.h"
+#include "render/draw_list.h"
+#include "render/image.h"
+#include "render/renderer.h"
+
+namespace graspsim::cli {
+
+void checkFrameOutput(const FrameOutput& f) {
+  if (!(f.fps > 0.0 && f.fps <= 240.0)) throw Error("--fps", "must lie in (0, 240]");
+  if (!f.video.empty() && f.dir.empty()) throw Error("--video", "needs --frames DIR for the images");
+}
+
+void writeReplayFrames(const Scene& scene, const LiftVerdict& v, const FrameOutput& f, const std::string& command) {
+  const Camera* cam = scene.findCamera(f.camera);
+  if (!cam) throw Error("--camera", "scene '" + scene.name + "' has no camera '" + f.camera + "'");
+  std::filesystem::create_directories(f.dir);
+  render::Renderer renderer;
+  render::SceneStyle style;
+  style.use_sim_mesh = true;  // the solid the simulator moves
+  for (std::size_t i = 0; i < v.frames.size(); ++i) {
+    char name[32];
+    std::snprintf(name, sizeof name, "frame_%05zu.png", i);
+    // Dynamic environment bodies (the ketchup bottle) where the simulator had them; the draw
+    // list keeps environment body i at solids[i].
+    render::DrawList list = render::describeScene(scene, v.frames[i].q, v.frames[i].X_WO, style);
+    for (std::size_t b = 0, d = 0; b < scene.environment.size(); ++b)
+      if (scene.environment[b].dynamic && d < v.frames[i].X_W_bodies.size()) list.solids[b].X_WS = v.frames[i].X_W_bodies[d++];
+    render::writePng(renderer.render(list, *cam), (std::filesystem::path(f.dir) / name).string());
+  }
+  std::fprintf(stderr, "wrote %zu frames to %s\n", v.frames.size(), f.dir.c_str());
+  if (f.video.empty()) return;
+  if (std::system("command -v ffmpeg >/dev/null 2>&1") != 0) {
+    std::fprintf(stderr, "graspsim %s: --video needs ffmpeg, which is not installed (apt-get install ffmpeg); the frames are in %s\n",
+                 command.c_str(), f.dir.c_str());
+    return;
+  }
+  const std::string cmd = "ffmpeg -loglevel error -y -framerate " + std::to_string(f.fps) + " -i '" + f.dir +
+                          "/frame_%05d.png' -pix_fmt yuv420p '" + f.video + "'";
+  if (std::system(cmd.c_str()) != 0) throw Error("--video", "ffmpeg failed to write " + f.video);
+  std::fprintf(stderr, "wrote %s\n", f.video.c_str());
+}
+
+}  // namespace graspsim::cli

@@ -1,0 +1,25 @@
+#pragma once
+// Writes a recorded lift-test replay as a PNG sequence (DIR/frame_00000.png ...) and, when
+// ffmpeg is installed, as a video. Shared by `graspsim simulate` and `graspsim run`.
+
+#include <string>
+
+#include "dynamics/lift_test.h"
+#include "scene/scene.h"
+
+namespace graspsim::cli {
+
+struct FrameOutput {
+  std::string dir;              ///< where the PNGs go (created)
+  std::string video;            ///< "" = none; else an .mp4 encoded with ffmpeg
+  std::string camera = "front"; ///< scene camera
+  double fps = 30.0;            ///< frames per simulated second (the recording interval is 1 / fps)
+};
+
+/// Throws Error naming the option for a bad fps or a video without frames.
+void checkFrameOutput(const FrameOutput& f);
+/// Renders verdict.frames (recorded with record_interval = 1 / fps). `command` names the
+/// subcommand in messages.
+void writeReplayFrames(const Scene& scene, const LiftVerdict& verdict, const FrameOutput& f, const std::string& command);
+
+}  // namespace graspsim::cli
