@@ -15,6 +15,7 @@ add_library(graspsim_planner SHARED
   grasp/wrench_space.cpp
   grasp/object_wrench_space.cpp
   grasp/hand_closing.cpp
+  grasp/contact_patch.cpp
   grasp/grasp_evaluation.cpp
   grasp/approach.cpp
   motion/motion_validator.cpp

@@ -52,8 +52,10 @@ endif()
 find_package(Python3 COMPONENTS Interpreter)
 if(Python3_Interpreter_FOUND)
   add_test(NAME generated_armar3_urdf_is_current COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/generate-armar3-urdf --check)
+  add_test(NAME generated_panda_like_urdf_is_current COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/generate-panda-like-urdf --check)
   add_test(NAME generated_scene_meshes_are_current COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/generate-scene-meshes --check)
-  set_tests_properties(generated_armar3_urdf_is_current generated_scene_meshes_are_current PROPERTIES LABELS data)
+  set_tests_properties(generated_armar3_urdf_is_current generated_panda_like_urdf_is_current generated_scene_meshes_are_current
+                       PROPERTIES LABELS data)
 endif()
 
 # find_package(graspsim) from a downstream project: install into a scratch prefix, then

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "grasp/contact_patch.h"
+
 namespace graspsim {
 
 namespace {
@@ -81,7 +83,8 @@ HandClosingResult closeHand(CollisionWorld& world, const HandSpec& hand, const E
         const Joint& joint = m.joints[js.spec.joint];
         const double limit = js.spec.direction > 0 ? joint.upper : joint.lower;
         const double from = out.q[js.spec.q_index];
-        double to = from + js.spec.direction * options.step;
+        const double step = joint.type == JointType::Prismatic ? options.prismatic_step : options.step;
+        double to = from + js.spec.direction * step;
         const bool at_limit = js.spec.direction > 0 ? to >= limit : to <= limit;
         if (at_limit) to = limit;
         out.q[js.spec.q_index] = to;
@@ -107,10 +110,17 @@ HandClosingResult closeHand(CollisionWorld& world, const HandSpec& hand, const E
     }
   }
 
-  // Contacts: the contact links that ended up touching the object.
+  // Contacts: the contact links that ended up touching the object, one point each or their
+  // patches (the hand's contact model).
   world.setConfiguration(out.q);
+  ContactPatchOptions patch;
+  patch.distance = options.contact_distance;
+  patch.max_points = hand.patch_points;
   for (const auto& p : world.objectProximities(hand.contact_links, options.contact_distance)) {
-    out.contacts.push_back({p.link, p.p_object_W, p.n_object_W, p.distance});
+    std::vector<GraspContactPoint> points;
+    if (hand.contact_model == ContactModel::Patch) points = contactPatch(world, p.link, patch);
+    if (points.empty()) points.push_back({p.link, p.p_object_W, p.n_object_W, p.distance});
+    out.contacts.insert(out.contacts.end(), points.begin(), points.end());
   }
   return out;
 }

@@ -5,8 +5,9 @@
 // link, or until it reaches its limit. Fingers advance in lockstep rounds, so no finger gets a
 // head start. A joint that would collide is refined by bisection to within step / 2^refine of
 // the contact, so contacts are penetration-free by construction. Contacts are the touching
-// points on the target object, with the object's outward surface normal; touching anything
-// else does not count.
+// points on the target object, with the object's outward surface normal (one per touching
+// link, or the link's contact patch: the hand's contact model); touching anything else does
+// not count.
 
 #include <Eigen/Core>
 #include <vector>
@@ -17,8 +18,9 @@
 namespace graspsim {
 
 struct HandClosingOptions {
-  double step = 0.02;         ///< rad per joint step (the authors' value)
-  int refine_iterations = 5;  ///< bisection steps after a collision: 0.02 / 32 = 0.6 mrad
+  double step = 0.02;         ///< rad per revolute joint step (the authors' value)
+  double prismatic_step = 0.002;  ///< m per prismatic joint step (as far as 0.02 rad moves a 0.1 m finger)
+  int refine_iterations = 5;  ///< bisection steps after a collision: 0.02 / 32 = 0.6 mrad (0.06 mm prismatic)
   double contact_distance = 0.002;  ///< m: a contact link this close to the object touches it
 };
 

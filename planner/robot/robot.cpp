@@ -70,7 +70,7 @@ void collectSubtree(const RobotModel& m, int l, std::vector<int>& out) {
 
 HandSpec readHand(Robot& robot, const std::string& name, const YamlReader& h) {
   RobotModel& m = robot.model;
-  h.allowKeys({"groups", "base_link", "tcp", "gcp", "approach", "static_links", "fingers", "contact_links", "preshapes"});
+  h.allowKeys({"groups", "base_link", "tcp", "gcp", "approach", "static_links", "fingers", "contact_links", "contact_model", "patch_points", "preshapes"});
   HandSpec hand;
   hand.name = name;
   hand.groups = h["groups"].strings();
@@ -117,6 +117,17 @@ HandSpec readHand(Robot& robot, const std::string& name, const YamlReader& h) {
   } else {
     for (const auto& f : hand.fingers)
       for (const auto& j : f.joints) hand.contact_links.push_back(m.joints[j.joint].child_link);
+  }
+
+  if (h.has("contact_model")) {
+    const std::string model = h["contact_model"].string();
+    if (model == "point") hand.contact_model = ContactModel::Point;
+    else if (model == "patch") hand.contact_model = ContactModel::Patch;
+    else h["contact_model"].fail("expected point or patch, got '" + model + "'");
+  }
+  if (h.has("patch_points")) {
+    hand.patch_points = h["patch_points"].integer();
+    if (hand.patch_points < 1 || hand.patch_points > 16) h["patch_points"].fail("expected 1-16");
   }
 
   const YamlReader preshapes = h["preshapes"];

@@ -32,6 +32,14 @@ struct Preshape {
   std::vector<std::pair<int, double>> values;  ///< (q index, value)
 };
 
+/// How a touching finger link becomes grasp contacts. Point: one frictional point contact per
+/// link (its closest point to the object; the authors' model, right for curved finger links).
+/// Patch: up to patch_points well-spread points of the link's surface that lie within the
+/// contact distance of the object (a flat pad against a surface touches along a line or an
+/// area; two single points, one per pad, could never resist the torque about the line
+/// between them, so a pinch grasp needs its patches).
+enum class ContactModel { Point, Patch };
+
 struct HandSpec {
   std::string name;                 ///< e.g. "right"
   std::vector<std::string> groups;  ///< planning groups; groups[0] is the default
@@ -42,6 +50,8 @@ struct HandSpec {
   std::vector<int> static_links;   ///< hand links that never move when grasping
   std::vector<Finger> fingers;
   std::vector<int> contact_links;  ///< finger links whose object contacts count
+  ContactModel contact_model = ContactModel::Point;
+  int patch_points = 4;            ///< most contacts per link with ContactModel::Patch
   std::vector<Preshape> preshapes; ///< preshapes[0] is the default
   std::vector<int> links;          ///< every link of the hand: the static ones and all below a finger joint
 

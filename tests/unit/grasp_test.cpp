@@ -197,6 +197,60 @@ TEST(HandClosing, WrapsACylinderWithContactsFacingTheFingers) {
   EXPECT_TRUE(eval.score(r.contacts).force_closure);
 }
 
+/// The Panda-like gripper open at its start configuration with a 40 x 30 x 30 mm box centred
+/// on its GCP, 40 mm across the jaws (which open to 80 mm).
+std::shared_ptr<Scene> boxBetweenThePads(ContactModel model) {
+  auto scene = std::make_shared<Scene>(*loadScene(sourcePath("scenes/panda_table_mug.yaml")));
+  auto robot = std::make_shared<Robot>(*scene->robot);
+  robot->hands.front().contact_model = model;
+  scene->robot = robot;
+  const HandSpec& hand = robot->hands.front();
+  Eigen::VectorXd q = scene->q_start;
+  applyPreshape(hand, 0, q);
+  scene->q_start = q;
+  RobotState s;
+  s.q = q;
+  updateKinematics(robot->model, scene->X_WR, s);
+  const Eigen::Isometry3d X_WH = framePose(robot->model, s, hand.base_link);
+  scene->object.mesh = std::make_shared<TriangleMesh>(Shape::box({0.03, 0.04, 0.03}).toMesh());
+  scene->object.sim_mesh = scene->object.mesh;
+  scene->object.com_O = Eigen::Vector3d::Zero();
+  scene->object.X_WO = X_WH;  // box axes = hand axes: its 40 mm side along the jaw axis (hand y)
+  scene->object.X_WO.translation() = framePose(robot->model, s, hand.gcp_frame).translation();
+  scene->environment.clear();
+  return scene;
+}
+
+/// Two flat pads on two parallel faces: one point per pad can never be force closure (no
+/// torque about the line between the points); the patches, spread over the pads' overlap with
+/// the faces, are.
+TEST(HandClosing, PadPatchesMakeAPinchForceClosure) {
+  for (ContactModel model : {ContactModel::Point, ContactModel::Patch}) {
+    const auto scene = boxBetweenThePads(model);
+    CollisionWorld world(scene);
+    ASSERT_TRUE(world.check(scene->q_start).valid) << world.check(scene->q_start).describe();
+    const HandSpec& hand = scene->robot->hands.front();
+    const HandClosingResult r = closeHand(world, hand, scene->q_start);
+    // Both pads stop 20 mm from the GCP (the box's half-width), within the bisection's 0.06 mm.
+    for (const auto& f : hand.fingers) EXPECT_NEAR(r.q[f.joints[0].q_index], 0.02, 1e-4);
+    OwsCache cache;
+    const GraspEvaluator eval(*scene, {}, cache);
+    const GraspScore g = eval.score(r.contacts);
+    if (model == ContactModel::Point) {
+      EXPECT_EQ(r.contacts.size(), 2u);
+      EXPECT_FALSE(g.force_closure);
+    } else {
+      EXPECT_EQ(r.contacts.size(), 2u * hand.patch_points);
+      EXPECT_TRUE(g.force_closure);
+      const Eigen::Vector3d jaw = scene->object.X_WO.linear().col(1);
+      for (const auto& c : r.contacts) {
+        EXPECT_NEAR(std::abs(c.n_W.dot(jaw)), 1.0, 1e-9) << "on the faces the pads press";
+        EXPECT_NEAR(std::abs(jaw.dot(c.p_W - scene->object.X_WO.translation())), 0.02, 1e-9);
+      }
+    }
+  }
+}
+
 TEST(PathPruning, KeepsEndsAndOnlyValidEdges) {
   // A 2D path around a square obstacle [0.4, 0.6]^2: pruning may cut corners but never across it.
   auto blocked = [](const Eigen::VectorXd& p) { return p.x() > 0.4 && p.x() < 0.6 && p.y() > 0.4 && p.y() < 0.6; };
