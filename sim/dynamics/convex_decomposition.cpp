@@ -174,10 +174,12 @@ std::vector<Eigen::Vector3d> hullVertices(const std::vector<Eigen::Vector3d>& po
   return out;
 }
 
-/// True if every sample point of the hull's surface (spacing about `spacing`) is accepted by the grid.
-bool hullInsideSolid(const std::vector<Eigen::Vector3d>& points, const SolidGrid& grid, double spacing) {
+/// True if every sample point of the hull's surface (spacing about `spacing`) is accepted by the
+/// grid. The hull's vertices are left in `verts` (the merge keeps them when the test passes).
+bool hullInsideSolid(const std::vector<Eigen::Vector3d>& points, const SolidGrid& grid, double spacing,
+                     std::vector<Eigen::Vector3d>& verts) {
   btConvexHullComputer hc;
-  const std::vector<Eigen::Vector3d> verts = hullVertices(points, hc);
+  verts = hullVertices(points, hc);
   for (const auto& v : verts)
     if (!grid.accepts(v)) return false;
   for (int f = 0; f < hc.faces.size(); ++f) {
@@ -449,9 +451,9 @@ std::vector<ConvexPiece> decomposeConvex(const TriangleMesh& mesh, const ConvexD
         if (!grown_i.intersects(boxes[j])) continue;
         std::vector<Eigen::Vector3d> united = pieces[i].points;
         united.insert(united.end(), pieces[j].points.begin(), pieces[j].points.end());
-        if (!hullInsideSolid(united, grid, 2.0 * spacing)) continue;
-        btConvexHullComputer hc;
-        pieces[i].points = hullVertices(united, hc);
+        std::vector<Eigen::Vector3d> hull;
+        if (!hullInsideSolid(united, grid, 2.0 * spacing, hull)) continue;
+        pieces[i].points = std::move(hull);
         pieces[i].whole_part = pieces[i].whole_part && pieces[j].whole_part;
         boxes[i].extend(boxes[j]);
         alive[j] = false;

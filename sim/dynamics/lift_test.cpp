@@ -41,35 +41,6 @@ struct FingerCommand {
   bool limp = false;
 };
 
-/// Trapezoidal rest-to-rest profile of a distance h: position and speed at t.
-struct Trapezoid {
-  double h, v, a, t_acc, duration;
-  Trapezoid(double h_, double vmax, double amax) : h(h_), v(vmax), a(amax) {
-    t_acc = v / a;
-    if (v * t_acc >= h) {  // triangle
-      t_acc = std::sqrt(h / a);
-      v = a * t_acc;
-      duration = 2 * t_acc;
-    } else {
-      duration = 2 * t_acc + (h - v * t_acc) / v;
-    }
-  }
-  void sample(double t, double& s, double& sdot) const {
-    t = std::clamp(t, 0.0, duration);
-    if (t < t_acc) {
-      s = 0.5 * a * t * t;
-      sdot = a * t;
-    } else if (t <= duration - t_acc) {
-      s = 0.5 * a * t_acc * t_acc + v * (t - t_acc);
-      sdot = v;
-    } else {
-      const double r = duration - t;
-      s = h - 0.5 * a * r * r;
-      sdot = a * r;
-    }
-  }
-};
-
 }  // namespace
 
 void validatePlanForScene(const Scene& scene, const Plan& plan, const std::string& where) {
@@ -240,8 +211,14 @@ LiftVerdict runLiftTest(const Scene& scene, const Plan& plan, const LiftTestOpti
     v.phases.emplace_back(name, sim.time());
   };
   bool track = true;
+  const int hand_base = hands.front()->base_link;
+  auto objectInHand = [&]() { return sim.framePose(hand_base).inverse() * sim.objectPose(); };
+  // The object in the first hand's base frame after the latest step, once per step (the drop
+  // check and the hold measurement both read it).
+  Eigen::Isometry3d X_HO_now = objectInHand();
   auto advance = [&]() {
     const bool ok = sim.step() == SimStatus::Ok;
+    X_HO_now = objectInHand();
     if (opt.observer) opt.observer(sim, phase);
     if (track) {
       const Eigen::VectorXd q = sim.jointPositions();
@@ -261,8 +238,6 @@ LiftVerdict runLiftTest(const Scene& scene, const Plan& plan, const LiftTestOpti
     return ok;
   };
   auto steps = [&](double duration) { return static_cast<long>(std::ceil(duration / dt - 1e-9)); };
-  const int hand_base = hands.front()->base_link;
-  auto objectInHand = [&]() { return sim.framePose(hand_base).inverse() * sim.objectPose(); };
 
   bool ok = true;
   // --- 1. Approach: track the retimed pruned paths; fingers open. -----------------------------
@@ -320,13 +295,16 @@ LiftVerdict runLiftTest(const Scene& scene, const Plan& plan, const LiftTestOpti
   CartesianController ctl(model, scene.X_WR, arm_group, gcps, vmax_arm, q_cmd);
   const std::vector<Eigen::Isometry3d> X_start = ctl.framePoses();
   const double lift = scene.task.lift_height;
-  const Trapezoid profile(lift, opt.lift_speed, opt.lift_acceleration);
+  // The lift height as a one-dimensional rest-to-rest path: the same trapezoid as the approach.
+  const TimedPath profile = retimePath({Eigen::VectorXd::Zero(1), Eigen::VectorXd::Constant(1, lift)},
+                                       Eigen::VectorXd::Constant(1, opt.lift_speed),
+                                       Eigen::VectorXd::Constant(1, opt.lift_acceleration));
   const double z_obj_start = sim.objectPose().translation().z();
-  const Eigen::Isometry3d X_HO_lift = objectInHand();
+  const Eigen::Isometry3d X_HO_lift = X_HO_now;
   const double t_lift0 = sim.time();
   auto checkDrop = [&]() {
     if (v.drop_time_s) return;
-    if ((objectInHand().translation() - X_HO_lift.translation()).norm() > opt.max_slip) v.drop_time_s = sim.time() - t_lift0;
+    if ((X_HO_now.translation() - X_HO_lift.translation()).norm() > opt.max_slip) v.drop_time_s = sim.time() - t_lift0;
   };
   auto moveHands = [&](const std::vector<Eigen::Vector3d>& offset, const Eigen::Vector3d& vel) {
     std::vector<Eigen::Isometry3d> X_des = X_start;
@@ -338,10 +316,10 @@ LiftVerdict runLiftTest(const Scene& scene, const Plan& plan, const LiftTestOpti
     arm_group.scatter(qd, qd_cmd);
     commandArm();
   };
-  for (long k = 1; ok && k <= steps(profile.duration); ++k) {
-    double s, sdot;
+  Eigen::VectorXd s(1), sdot(1);
+  for (long k = 1; ok && k <= steps(profile.duration()); ++k) {
     profile.sample(k * dt, s, sdot);
-    moveHands(std::vector<Eigen::Vector3d>(X_start.size(), Eigen::Vector3d(0, 0, s)), Eigen::Vector3d(0, 0, sdot));
+    moveHands(std::vector<Eigen::Vector3d>(X_start.size(), Eigen::Vector3d(0, 0, s[0])), Eigen::Vector3d(0, 0, sdot[0]));
     ok = advance();
     checkDrop();
   }
@@ -351,11 +329,11 @@ LiftVerdict runLiftTest(const Scene& scene, const Plan& plan, const LiftTestOpti
   // --- 5. Hold (and 6. shake): slip and rotation relative to the hand. -----------------------
   beginPhase("hold");
   track = false;
-  const Eigen::Isometry3d X_HO_hold = objectInHand();
+  const Eigen::Isometry3d X_HO_hold = X_HO_now;
   double grip_sum = 0.0;
   long grip_n = 0;
   auto measureHold = [&]() {
-    const Eigen::Isometry3d X_HO = objectInHand();
+    const Eigen::Isometry3d& X_HO = X_HO_now;
     v.slip_m = std::max(v.slip_m, (X_HO.translation() - X_HO_hold.translation()).norm());
     const double angle = Eigen::AngleAxisd(X_HO_hold.linear().transpose() * X_HO.linear()).angle();
     v.rotation_deg = std::max(v.rotation_deg, angle * 180.0 / M_PI);

@@ -137,8 +137,11 @@ struct Simulation::Impl {
     const double shrunk = hc.compute(coords.data(), 3 * sizeof(double), static_cast<int>(points.size()), m, 0.25);
     auto* hull = new btConvexHullShape();
     for (int i = 0; i < hc.vertices.size(); ++i) hull->addPoint(hc.vertices[i], false);
-    hull->recalcLocalAabb();
+    // The margin first: the cached AABB is the hull grown by the margin at the time of the
+    // recalculation (with Bullet's default 0.04 m every piece's box would be 8 cm too wide,
+    // and every piece near a wall would run a narrowphase test each step).
     hull->setMargin(shrunk > 0 ? std::min(m, shrunk) : 0.0);
+    hull->recalcLocalAabb();
     return keep(hull);
   }
 
@@ -164,12 +167,12 @@ struct Simulation::Impl {
     const auto pieces = decomposeConvex(mesh, options.decomposition);
     auto* compound = new btCompoundShape(true, static_cast<int>(pieces.size()));
     keep(compound);
-    for (const auto& piece : pieces) {
-      std::vector<Eigen::Vector3d> pts;
-      pts.reserve(piece.points.size());
-      for (const auto& p : piece.points) pts.push_back(X_SM * p);
-      compound->addChildShape(btTransform::getIdentity(), makeHull(pts));
-    }
+    // Each hull keeps the mesh frame and the compound places it: Bullet bounds a child by its
+    // local box transformed, so hulls in the mesh frame (upright, like the walls and the table)
+    // get tight boxes, where hulls in the principal inertia frame (any rotation) would get
+    // boxes up to twice as wide and pair with walls they are nowhere near.
+    const btTransform X = toBt(X_SM);
+    for (const auto& piece : pieces) compound->addChildShape(X, makeHull(piece.points));
     if (n_pieces) *n_pieces = static_cast<int>(pieces.size());
     return compound;
   }
@@ -341,11 +344,14 @@ struct Simulation::Impl {
 
   void buildEnvironment(const Scene& scene) {
     // The floor (z = 0 in the world frame, where the robot stands): scenes list the furniture,
-    // not the ground, and an object knocked off its support must land somewhere.
+    // not the ground, and an object knocked off its support must land somewhere. A slab of
+    // 40 m x 40 m x 1 m below z = 0, not a plane: a plane's bounding box is infinite, so every
+    // link and every convex piece of the object would pair with it in every step.
     {
-      shapes.push_back(std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), 0.0));
+      shapes.push_back(std::make_unique<btBoxShape>(btVector3(20.0, 20.0, 0.5)));
       auto floor = std::make_unique<btCollisionObject>();
       floor->setCollisionShape(shapes.back().get());
+      floor->setWorldTransform(btTransform(btQuaternion::getIdentity(), btVector3(0, 0, -0.5)));
       floor->setFriction(0.5);
       floor->setRestitution(0.0);
       floor->setCollisionFlags(floor->getCollisionFlags() | btCollisionObject::CF_STATIC_OBJECT);

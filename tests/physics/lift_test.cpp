@@ -48,7 +48,9 @@ LiftTestOptions shortHold() {
 // The planned grasp of the 0.3 kg spray bottle (5 contacts, thumb against four fingers). The
 // grip: 0.5 N m per finger joint gives ~56 N of normal force in total (measured), against the
 // 2.9 N weight and μ = 0.6 — an order of magnitude of reserve, so the thresholds (90 %
-// rise, < 2 cm slip, < 10 deg turn) are met with room: measured rise 0.0995 m, slip 2 mm, 0.7 deg.
+// rise, < 2 cm slip, < 10 deg turn) are met with room: measured rise 0.0988 m, slip 5.7 mm, 3.1 deg
+// (the slip moves by a few mm with any change of the contact geometry: 3.9 mm / 2.5 deg before the
+// object's hulls got tight bounding boxes, which changed Bullet's contact points).
 TEST(LiftTest, PlannedGraspHolds) {
   const LiftVerdict& v = heldRun();
   RecordProperty("verdict", verdictToJson(v));
