@@ -31,7 +31,12 @@ graspsim_add_gtest(physics_tests physics
   physics/decomposition_test.cpp
   physics/tracking_test.cpp
   physics/lift_test.cpp
+  physics/bimanual_lift_test.cpp
 )
+# Writes the hand-made bimanual plan in tests/physics/data (run by hand; not a test).
+add_executable(make_bimanual_plan physics/make_bimanual_plan.cpp)
+target_link_libraries(make_bimanual_plan PRIVATE graspsim::planner graspsim::sim GTest::gtest)
+target_compile_definitions(make_bimanual_plan PRIVATE GRASPSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_executable(e2e_tests e2e/cli_test.cpp)
 target_link_libraries(e2e_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)

@@ -211,14 +211,20 @@ LiftVerdict runLiftTest(const Scene& scene, const Plan& plan, const LiftTestOpti
     v.phases.emplace_back(name, sim.time());
   };
   bool track = true;
-  const int hand_base = hands.front()->base_link;
-  auto objectInHand = [&]() { return sim.framePose(hand_base).inverse() * sim.objectPose(); };
-  // The object in the first hand's base frame after the latest step, once per step (the drop
-  // check and the hold measurement both read it).
-  Eigen::Isometry3d X_HO_now = objectInHand();
+  // The object in every hand's base frame after the latest step, once per step (one forward
+  // kinematics; the drop check and the hold measurement both read it). A bimanual grasp holds
+  // only if the object stays put relative to both hands.
+  auto objectInHands = [&]() {
+    const RobotState st = sim.robotState();
+    const Eigen::Isometry3d X_WO = sim.objectPose();
+    std::vector<Eigen::Isometry3d> out;
+    for (const HandSpec* h : hands) out.push_back(framePose(model, st, h->base_link).inverse() * X_WO);
+    return out;
+  };
+  std::vector<Eigen::Isometry3d> X_HO_now = objectInHands();
   auto advance = [&]() {
     const bool ok = sim.step() == SimStatus::Ok;
-    X_HO_now = objectInHand();
+    X_HO_now = objectInHands();
     if (opt.observer) opt.observer(sim, phase);
     if (track) {
       const Eigen::VectorXd q = sim.jointPositions();
@@ -300,11 +306,12 @@ LiftVerdict runLiftTest(const Scene& scene, const Plan& plan, const LiftTestOpti
                                        Eigen::VectorXd::Constant(1, opt.lift_speed),
                                        Eigen::VectorXd::Constant(1, opt.lift_acceleration));
   const double z_obj_start = sim.objectPose().translation().z();
-  const Eigen::Isometry3d X_HO_lift = X_HO_now;
+  const std::vector<Eigen::Isometry3d> X_HO_lift = X_HO_now;
   const double t_lift0 = sim.time();
   auto checkDrop = [&]() {
     if (v.drop_time_s) return;
-    if ((X_HO_now.translation() - X_HO_lift.translation()).norm() > opt.max_slip) v.drop_time_s = sim.time() - t_lift0;
+    for (std::size_t i = 0; i < X_HO_now.size() && !v.drop_time_s; ++i)
+      if ((X_HO_now[i].translation() - X_HO_lift[i].translation()).norm() > opt.max_slip) v.drop_time_s = sim.time() - t_lift0;
   };
   auto moveHands = [&](const std::vector<Eigen::Vector3d>& offset, const Eigen::Vector3d& vel) {
     std::vector<Eigen::Isometry3d> X_des = X_start;
@@ -329,14 +336,15 @@ LiftVerdict runLiftTest(const Scene& scene, const Plan& plan, const LiftTestOpti
   // --- 5. Hold (and 6. shake): slip and rotation relative to the hand. -----------------------
   beginPhase("hold");
   track = false;
-  const Eigen::Isometry3d X_HO_hold = X_HO_now;
+  const std::vector<Eigen::Isometry3d> X_HO_hold = X_HO_now;
   double grip_sum = 0.0;
   long grip_n = 0;
   auto measureHold = [&]() {
-    const Eigen::Isometry3d& X_HO = X_HO_now;
-    v.slip_m = std::max(v.slip_m, (X_HO.translation() - X_HO_hold.translation()).norm());
-    const double angle = Eigen::AngleAxisd(X_HO_hold.linear().transpose() * X_HO.linear()).angle();
-    v.rotation_deg = std::max(v.rotation_deg, angle * 180.0 / M_PI);
+    for (std::size_t i = 0; i < X_HO_now.size(); ++i) {
+      v.slip_m = std::max(v.slip_m, (X_HO_now[i].translation() - X_HO_hold[i].translation()).norm());
+      const double angle = Eigen::AngleAxisd(X_HO_hold[i].linear().transpose() * X_HO_now[i].linear()).angle();
+      v.rotation_deg = std::max(v.rotation_deg, angle * 180.0 / M_PI);
+    }
   };
   for (long k = 1; ok && k <= steps(opt.hold_time); ++k) {
     ok = advance();

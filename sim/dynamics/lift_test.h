@@ -23,8 +23,8 @@
 //  6. shake    — optional: the hands oscillate along world x, y, then z.
 //
 // Verdict (issue 7): held iff the object rose by >= 90 % of the lift height and, during the
-// hold (and the shake), its pose relative to the first hand's base link moved < 2 cm and
-// turned < 10 deg. Deterministic: the same scene, plan and options give the same verdict and
+// hold (and the shake), its pose relative to each hand's base link (both, for bimanual plans)
+// moved < 2 cm and turned < 10 deg. Deterministic: the same scene, plan and options give the same verdict and
 // the same final object pose (fresh Bullet world per run, no randomness).
 
 #include <Eigen/Core>
@@ -90,8 +90,8 @@ struct LiftVerdict {
   std::string reason;         ///< "held", or why not ("object rose 0.001 m of 0.100 m", ...)
   std::string status = "ok";  ///< SimStatus of the run
   double rise_m = 0.0;        ///< object rise from the lift start to the end
-  double slip_m = 0.0;        ///< max displacement relative to the hand during hold (+ shake)
-  double rotation_deg = 0.0;  ///< max rotation relative to the hand during hold (+ shake)
+  double slip_m = 0.0;        ///< max displacement relative to a hand during hold (+ shake), over the hands
+  double rotation_deg = 0.0;  ///< max rotation relative to a hand during hold (+ shake), over the hands
   std::optional<double> drop_time_s;  ///< s after the lift start when the slip first exceeded max_slip
   double max_penetration_m = 0.0;
   double tracking_error_rad = 0.0;    ///< max |commanded - measured| of the arm joints, approach and lift
