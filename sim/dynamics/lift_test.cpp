@@ -221,10 +221,11 @@ LiftVerdict runLiftTest(const Scene& scene, const Plan& plan, const LiftTestOpti
     for (const HandSpec* h : hands) out.push_back(framePose(model, st, h->base_link).inverse() * X_WO);
     return out;
   };
-  std::vector<Eigen::Isometry3d> X_HO_now = objectInHands();
+  std::vector<Eigen::Isometry3d> X_HO_now;
+  bool measure_hands = false;  // from the lift on
   auto advance = [&]() {
     const bool ok = sim.step() == SimStatus::Ok;
-    X_HO_now = objectInHands();
+    if (measure_hands) X_HO_now = objectInHands();
     if (opt.observer) opt.observer(sim, phase);
     if (track) {
       const Eigen::VectorXd q = sim.jointPositions();
@@ -293,6 +294,8 @@ LiftVerdict runLiftTest(const Scene& scene, const Plan& plan, const LiftTestOpti
 
   // --- 4. Lift: GCPs up along world z through damped least squares on the arm joints. --------
   beginPhase("lift");
+  measure_hands = true;
+  X_HO_now = objectInHands();
   track = true;
   std::vector<int> gcps;
   for (const HandSpec* h : hands) gcps.push_back(h->gcp_frame);

@@ -3,7 +3,9 @@
 // simulated / wall; the target is >= 10), us_per_step. Plans come from the physics
 // suite's data: the drawer scene replays the grasp fixture's plan (the planner has no drawer
 // plan yet; the replay costs the same whether or not it holds), the spray bottle a
-// Grasp-RRT plan that holds. Also the cost of one step with everything at rest. Never asserts.
+// Grasp-RRT plan that holds, the wok a hand-made bimanual plan that holds (two arms and hands,
+// 14 + 20 joints free, a 198-piece object). Also the cost of one step with everything at rest.
+// Never asserts.
 
 #include <benchmark/benchmark.h>
 
@@ -43,6 +45,9 @@ void BM_LiftTest_DrawerCup(benchmark::State& s) {
 void BM_LiftTest_SprayBottle(benchmark::State& s) {
   liftTest(s, "scenes/compare_free.yaml", "tests/physics/data/compare_free.plan.json", 1e-3);
 }
+void BM_LiftTest_WokBimanual(benchmark::State& s) {
+  liftTest(s, "scenes/sideboard_wok.yaml", "tests/physics/data/sideboard_wok.bimanual.plan.json", 1e-3);
+}
 // The same at 2 ms steps, for comparison (not the default: see simulation.h).
 void BM_LiftTest_DrawerCup_2ms(benchmark::State& s) {
   liftTest(s, "scenes/kitchen_drawer_cup.yaml", "tests/physics/data/kitchen_drawer_cup.no_thumb.plan.json", 2e-3);
@@ -65,6 +70,7 @@ void BM_Step_DrawerAtRest(benchmark::State& state) {
 
 BENCHMARK(BM_LiftTest_DrawerCup)->Unit(benchmark::kSecond)->Iterations(1);
 BENCHMARK(BM_LiftTest_SprayBottle)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK(BM_LiftTest_WokBimanual)->Unit(benchmark::kSecond)->Iterations(1);
 BENCHMARK(BM_LiftTest_DrawerCup_2ms)->Unit(benchmark::kSecond)->Iterations(1);
 BENCHMARK(BM_Step_DrawerAtRest)->Unit(benchmark::kMicrosecond);
 BENCHMARK_MAIN();
