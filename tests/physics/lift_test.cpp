@@ -139,6 +139,15 @@ TEST(LiftTest, DrawerCupPlannedGraspHolds) {
   LiftTestOptions open = shortHold();
   open.mutation = HandMutation::Open;
   EXPECT_FALSE(runLiftTest(*scene, plan, open, path).held);
+  // The broken versions of the same grasp: one finger (the first, the thumb) with the
+  // others limp, and the 0.2 kg cup made 20x heavier (39 N, against the ~0.5 N m per joint
+  // that a grip of a few tens of newtons gives; see PlannedGraspHolds for the spray bottle).
+  LiftTestOptions one = shortHold();
+  one.mutation = HandMutation::OneFinger;
+  EXPECT_FALSE(runLiftTest(*scene, plan, one, path).held);
+  Scene heavy = *scene;
+  heavy.object.mass *= 20.0;
+  EXPECT_FALSE(runLiftTest(heavy, plan, shortHold(), path).held);
 }
 
 // Bad input: one Error naming the plan file and the field.
