@@ -11,6 +11,11 @@
 //    finger grasps with this combination: hold slip 0.1-0.35 mm where 1/240 s gave 1.4-2.7 mm,
 //    and 100 iterations at 1/240 s were not better. 1 kHz also resolves the fingers' 0.5 kg
 //    links against 60-120 N m arm motors without stiffness trouble. No substeps.
+//    Cost: the solver is ~80 % of a replay (callgrind, drawer scene), most of it the joint
+//    motors' rows (20 free joints, 50 iterations; Bullet's motor row spans the multibody's
+//    velocities twice, as body A and as its own reaction body B). 2 ms steps halve the cost
+//    and kept every verdict of the physics suite, with twice the tracking error (2 mrad) and
+//    ~1.5x the hold slip: not taken, the notes' 1 ms stays.
 //  * Double-precision Bullet (PkgConfig::BULLET64), damping 0 on the multibody (Bullet's
 //    default is 0.04), no deactivation (canSleep false, DISABLE_DEACTIVATION on every free
 //    body), restitution 0. No process-wide Bullet global is changed: two Simulations in one
