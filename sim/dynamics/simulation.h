@@ -14,8 +14,9 @@
 //    Cost: the solver is ~80 % of a replay (callgrind, drawer scene), most of it the joint
 //    motors' rows (20 free joints, 50 iterations; Bullet's motor row spans the multibody's
 //    velocities twice, as body A and as its own reaction body B). 2 ms steps halve the cost
-//    and kept every verdict of the physics suite, with twice the tracking error (2 mrad) and
-//    ~1.5x the hold slip: not taken, the notes' 1 ms stays.
+//    and kept the lift tests' verdicts (spray bottle held, open, one finger, 20x heavier; wok
+//    held), with twice the tracking error (2 mrad) and ~1.5x the hold slip: not taken, the
+//    notes' 1 ms stays.
 //  * Double-precision Bullet (PkgConfig::BULLET64), damping 0 on the multibody (Bullet's
 //    default is 0.04), no deactivation (canSleep false, DISABLE_DEACTIVATION on every free
 //    body), restitution 0. No process-wide Bullet global is changed: two Simulations in one
