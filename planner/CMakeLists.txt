@@ -16,10 +16,13 @@ add_library(graspsim_planner SHARED
   grasp/object_wrench_space.cpp
   grasp/hand_closing.cpp
   grasp/grasp_evaluation.cpp
+  grasp/bimanual_evaluation.cpp
   grasp/approach.cpp
   motion/motion_validator.cpp
   motion/path_pruning.cpp
+  motion/simultaneous_motion.cpp
   planners/grasp_rrt.cpp
+  planners/bimanual_grasp_rrt.cpp
 )
 add_library(graspsim::planner ALIAS graspsim_planner)
 set_target_properties(graspsim_planner PROPERTIES EXPORT_NAME planner OUTPUT_NAME graspsim_planner
@@ -27,9 +30,11 @@ set_target_properties(graspsim_planner PROPERTIES EXPORT_NAME planner OUTPUT_NAM
 target_include_directories(graspsim_planner PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/graspsim>)
+# The bimanual planner runs its two searches on std::jthreads.
+find_package(Threads REQUIRED)
 target_link_libraries(graspsim_planner
   PUBLIC Eigen3::Eigen
-  PRIVATE PkgConfig::BULLET64 urdfdom::urdfdom_model assimp::assimp yaml-cpp Qhull::qhull_r nanoflann::nanoflann
+  PRIVATE Threads::Threads PkgConfig::BULLET64 urdfdom::urdfdom_model assimp::assimp yaml-cpp Qhull::qhull_r nanoflann::nanoflann
           nlohmann_json::nlohmann_json)
 # core/yaml_reader.h (yaml-cpp) is used only inside the library: not installed.
 

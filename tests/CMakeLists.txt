@@ -23,6 +23,8 @@ graspsim_add_gtest(unit_tests unit
   unit/grasp_rrt_test.cpp
   unit/wrench_space_test.cpp
 )
+# The bimanual planner (label bimanual); also built alone under ThreadSanitizer by tools/test-tsan.
+graspsim_add_gtest(bimanual_tests bimanual unit/bimanual_test.cpp)
 # Off-screen rendering (OSMesa) and physics validation (Bullet dynamics) run alone with
 # ctest -L render / -L physics.
 graspsim_add_gtest(render_tests render unit/render_test.cpp)

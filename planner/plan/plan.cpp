@@ -123,6 +123,50 @@ PlanArm readArm(const Reader& r) {
   return a;
 }
 
+json statsJson(const PlanStats& s) {
+  json qot = json::array();
+  for (const auto& [t, q] : s.quality_over_time) qot.push_back({t, q});
+  return {{"total_time_s", s.total_time_s},     {"rrt_time_s", s.rrt_time_s},
+          {"approach_time_s", s.approach_time_s}, {"score_time_s", s.score_time_s},
+          {"nodes", s.nodes},                   {"collision_checks", s.collision_checks},
+          {"approach_trajectories", s.approach_trajectories}, {"grasp_scores", s.grasp_scores},
+          {"iterations", s.iterations},         {"quality_over_time", qot},
+          {"approach_sphere_counts", s.approach_sphere_counts}, {"extra", s.extra}};
+}
+
+PlanStats readStats(const Reader& s) {
+  PlanStats st;
+  auto num = [&](const char* k, double& out) {
+    if (s.has(k)) out = s.child(k).number();
+  };
+  auto count = [&](const char* k, long& out) {
+    if (s.has(k)) out = static_cast<long>(s.child(k).number());
+  };
+  num("total_time_s", st.total_time_s);
+  num("rrt_time_s", st.rrt_time_s);
+  num("approach_time_s", st.approach_time_s);
+  num("score_time_s", st.score_time_s);
+  count("nodes", st.nodes);
+  count("collision_checks", st.collision_checks);
+  count("approach_trajectories", st.approach_trajectories);
+  count("grasp_scores", st.grasp_scores);
+  count("iterations", st.iterations);
+  if (s.has("quality_over_time")) {
+    const Reader q = s.child("quality_over_time");
+    for (std::size_t i = 0; i < q.size(); ++i) st.quality_over_time.emplace_back(q.at(i).at(0).number(), q.at(i).at(1).number());
+  }
+  if (s.has("approach_sphere_counts")) {
+    const Reader c = s.child("approach_sphere_counts");
+    for (std::size_t i = 0; i < c.size(); ++i) st.approach_sphere_counts.push_back(static_cast<int>(c.at(i).number()));
+  }
+  if (s.has("extra")) {
+    const Reader e = s.child("extra");
+    if (!e.j.is_object()) e.fail("expected an object of numbers");
+    for (const auto& [k, v] : e.j.items()) st.extra[k] = e.child(k).number();
+  }
+  return st;
+}
+
 }  // namespace
 
 std::string planToJson(const Plan& plan) {
@@ -145,15 +189,12 @@ std::string planToJson(const Plan& plan) {
   for (const auto& a : plan.arms) arms.push_back(armJson(a));
   j["arms"] = arms;
   j["grasp"] = graspJson(plan.grasp);
-  json qot = json::array();
-  for (const auto& [t, q] : plan.stats.quality_over_time) qot.push_back({t, q});
-  const PlanStats& s = plan.stats;
-  j["stats"] = {{"total_time_s", s.total_time_s},     {"rrt_time_s", s.rrt_time_s},
-                {"approach_time_s", s.approach_time_s}, {"score_time_s", s.score_time_s},
-                {"nodes", s.nodes},                   {"collision_checks", s.collision_checks},
-                {"approach_trajectories", s.approach_trajectories}, {"grasp_scores", s.grasp_scores},
-                {"iterations", s.iterations},         {"quality_over_time", qot},
-                {"approach_sphere_counts", s.approach_sphere_counts}, {"extra", s.extra}};
+  j["stats"] = statsJson(plan.stats);
+  if (!plan.hand_stats.empty()) {
+    json hands = json::object();
+    for (const auto& [hand, s] : plan.hand_stats) hands[hand] = statsJson(s);
+    j["stats"]["hands"] = hands;
+  }
   if (!plan.search.empty()) {
     auto edges = [](const std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>>& list) {
       json a = json::array();
@@ -191,28 +232,11 @@ Plan planFromJson(const std::string& text, const std::string& where) {
   p.grasp = readGrasp(r.child("grasp"));
   if (r.has("stats")) {
     const Reader s = r.child("stats");
-    auto num = [&](const char* k, double& out) {
-      if (s.has(k)) out = s.child(k).number();
-    };
-    auto count = [&](const char* k, long& out) {
-      if (s.has(k)) out = static_cast<long>(s.child(k).number());
-    };
-    num("total_time_s", p.stats.total_time_s);
-    num("rrt_time_s", p.stats.rrt_time_s);
-    num("approach_time_s", p.stats.approach_time_s);
-    num("score_time_s", p.stats.score_time_s);
-    count("nodes", p.stats.nodes);
-    count("collision_checks", p.stats.collision_checks);
-    count("approach_trajectories", p.stats.approach_trajectories);
-    count("grasp_scores", p.stats.grasp_scores);
-    count("iterations", p.stats.iterations);
-    if (s.has("quality_over_time")) {
-      const Reader q = s.child("quality_over_time");
-      for (std::size_t i = 0; i < q.size(); ++i) p.stats.quality_over_time.emplace_back(q.at(i).at(0).number(), q.at(i).at(1).number());
-    }
-    if (s.has("approach_sphere_counts")) {
-      const Reader c = s.child("approach_sphere_counts");
-      for (std::size_t i = 0; i < c.size(); ++i) p.stats.approach_sphere_counts.push_back(static_cast<int>(c.at(i).number()));
+    p.stats = readStats(s);
+    if (s.has("hands")) {
+      const Reader hands = s.child("hands");
+      if (!hands.j.is_object()) hands.fail("expected an object of per-hand statistics");
+      for (const auto& [hand, v] : hands.j.items()) p.hand_stats[hand] = readStats(hands.child(hand));
     }
   }
   if (r.has("search")) {

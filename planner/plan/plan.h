@@ -5,6 +5,13 @@
 // Single-arm plans fill `arms` with one entry; bimanual plans with two ("left", "right") and
 // the combined grasp in `grasp`. The top-level joint_names / path / pruned_path mirror arms[0]
 // for single-arm plans, as the layout asks.
+//
+// Bimanual plans (planner "bimanual-grasp-rrt"): arms[k].grasp is hand k's own grasp (its
+// contacts, closed finger values and its own ε, ϱ, force closure); `grasp` is the two-handed
+// grasp (hand "both", the union of both hands' contacts and finger values, ε, ϱ and force closure
+// of the union); `stats` sums both sides' figures (times are thread-seconds: with two threads
+// rrt + approach + score can exceed total) plus the pairing figures in stats.extra, and
+// `hand_stats` (JSON: stats.hands.<hand>) keeps each side's own figures.
 
 #include <Eigen/Core>
 #include <map>
@@ -65,6 +72,7 @@ struct Plan {
   std::vector<PlanArm> arms;
   PlanGrasp grasp;  ///< the grasp (single arm: arms[0].grasp; bimanual: the union)
   PlanStats stats;
+  std::map<std::string, PlanStats> hand_stats;  ///< bimanual: each side's own figures, by hand (JSON stats.hands)
   PlanSearch search;
 
   bool success() const { return status == "success"; }

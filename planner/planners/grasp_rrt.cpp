@@ -1,6 +1,7 @@
 #include "planners/grasp_rrt.h"
 
 #include <chrono>
+#include <optional>
 
 #include "collision/collision_world.h"
 #include "core/error.h"
@@ -16,7 +17,8 @@ using Clock = std::chrono::steady_clock;
 
 double seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
 
-/// ε′ depends only on the object mesh and the wrench parameters: compute it once per process.
+/// ε′ depends only on the object mesh and the wrench parameters: compute it once per process
+/// (OwsCache is thread safe).
 OwsCache& sharedOwsCache() {
   static OwsCache cache;
   return cache;
@@ -27,59 +29,49 @@ struct FoundGrasp {
   int node = -1;
   HandClosingResult closing;
   GraspScore score;
+  double found_at_s = 0.0;
 };
 
-class GraspRrtSearch {
- public:
-  GraspRrtSearch(std::shared_ptr<const Scene> scene, const GraspRrtOptions& o, std::uint64_t seed)
+int preshapeIndexOf(const HandSpec& hand, const std::string& preshape) {
+  if (preshape.empty()) return 0;
+  for (std::size_t i = 0; i < hand.preshapes.size(); ++i)
+    if (hand.preshapes[i].name == preshape) return static_cast<int>(i);
+  throw Error("--preshape", "hand '" + hand.name + "' has no preshape '" + preshape + "'");
+}
+
+}  // namespace
+
+struct GraspRrt::Impl {
+  Impl(std::shared_ptr<const Scene> scene, const GraspRrtOptions& o, std::uint64_t seed)
       : scene_(std::move(scene)),
         o_(o),
         hand_(scene_->robot->requireHand(o.hand.empty() ? scene_->task.hands.front() : o.hand, "--hand")),
         group_(o.group.empty() ? scene_->groupForHand(hand_.name) : scene_->robot->requireGroup(o.group, "--group")),
+        preshape_(preshapeIndexOf(hand_, o.preshape)),
         world_(scene_),
         rng_(seed),
         tree_(group_.size()),
         sphere_(scene_->object.X_WO * scene_->object.com_O, o.sphere_radius, o.sphere_subdivisions),
         evaluator_(*scene_, o.evaluation, sharedOwsCache()) {
     // Start: the scene's start with the hand in its preshape.
-    Eigen::VectorXd q0 = scene_->q_start;
-    applyPreshape(hand_, preshapeIndex(), q0);
-    const CollisionReport start = world_.check(q0);
+    q0_ = scene_->q_start;
+    applyPreshape(hand_, preshape_, q0_);
+    const CollisionReport start = world_.check(q0_);
     if (!start.valid) throw Error(scene_->source, "start configuration is invalid: " + start.describe());
     validator_ = std::make_unique<MotionValidator>(world_, group_, o.edge_resolution_m);
     lower_ = group_.gather(scene_->robot->model.lowerLimits());
     upper_ = group_.gather(scene_->robot->model.upperLimits());
-    addNode(group_.gather(q0), -1, false);
+    addNode(group_.gather(q0_), -1, false);
   }
 
-  Plan run() {
-    const auto t0 = Clock::now();
-    const bool anytime = o_.anytime_s > 0.0;
-    const double budget = anytime ? o_.anytime_s : o_.timeout_s;
-    std::uniform_real_distribution<double> u01(0.0, 1.0);
-    long iteration = 0;
-    for (;; ++iteration) {
-      if (o_.max_iterations > 0 && iteration >= o_.max_iterations) break;
-      if (budget > 0.0 && seconds(t0, Clock::now()) >= budget) break;
-      if (u01(rng_) < o_.grasp_probability) {
-        graspAttempt(t0);
-        if (best_.score.accepted && !anytime) break;
-      } else {
-        const auto t = Clock::now();
-        extendRandomly();
-        stats_.rrt_time_s += seconds(t, Clock::now());
-      }
-    }
-    stats_.iterations = iteration;
-    return buildPlan(seconds(t0, Clock::now()));
-  }
-
- private:
-  int preshapeIndex() const {
-    if (o_.preshape.empty()) return 0;
-    for (std::size_t i = 0; i < hand_.preshapes.size(); ++i)
-      if (hand_.preshapes[i].name == o_.preshape) return static_cast<int>(i);
-    throw Error("--preshape", "hand '" + hand_.name + "' has no preshape '" + o_.preshape + "'");
+  bool step() {
+    if (iterations_ == 0) t0_ = Clock::now();
+    ++iterations_;
+    if (u01_(rng_) < o_.grasp_probability) return graspAttempt();
+    const auto t = Clock::now();
+    extendRandomly();
+    stats_.rrt_time_s += seconds(t, Clock::now());
+    return false;
   }
 
   /// Adds a node and files it in the ApproachSphere by its GCP position.
@@ -121,14 +113,15 @@ class GraspRrtSearch {
   }
 
   /// One grasp attempt: node from the ApproachSphere, target pose, approach, close, score.
-  void graspAttempt(Clock::time_point t0) {
+  /// True if the grasp is accepted.
+  bool graspAttempt() {
     const auto t_start = Clock::now();
     const int node = sphere_.draw(rng_);
     if (node < 0) {
       // Nothing near the object yet: grow the tree instead.
       extendRandomly();
       stats_.rrt_time_s += seconds(t_start, Clock::now());
-      return;
+      return false;
     }
     ++stats_.approach_trajectories;
     const TreeNode& n = tree_.node(node);
@@ -143,29 +136,75 @@ class GraspRrtSearch {
     stats_.approach_time_s += seconds(t_start, t_score);
     // Alg. 2-3: whatever ended the approach (contact, joint limit, the target reached), the
     // last valid node is the grasping pose that gets evaluated.
-    scoreGrasp(last, t0);
+    const bool accepted = scoreGrasp(last);
     stats_.score_time_s += seconds(t_score, Clock::now());
+    return accepted;
   }
 
-  void scoreGrasp(int node, Clock::time_point t0) {
+  bool scoreGrasp(int node) {
     ++stats_.grasp_scores;
     FoundGrasp g;
     g.node = node;
+    g.found_at_s = seconds(t0_, Clock::now());
     g.closing = closeHand(world_, hand_, validator_->fullConfiguration(tree_.node(node).q), o_.closing);
+    const int contacts = static_cast<int>(g.closing.contacts.size());
+    stats_.extra["contacts_total"] += contacts;
+    if (contacts >= o_.evaluation.min_contacts) stats_.extra["scores_with_enough_contacts"] += 1;
+    if (o_.accept_by_contacts) {
+      // The wrench space is the pair's business: count the contacts only.
+      g.score.contacts = contacts;
+      g.score.accepted = contacts >= o_.evaluation.min_contacts;
+      if (!g.score.accepted) return false;
+      stats_.extra["accepted_grasps"] += 1;
+      last_accepted_ = g;
+      if (best_.node < 0) best_ = g;
+      return true;
+    }
     g.score = evaluator_.score(g.closing.contacts);
-    stats_.extra["contacts_total"] += g.score.contacts;
-    if (g.score.contacts >= o_.evaluation.min_contacts) stats_.extra["scores_with_enough_contacts"] += 1;
-    if (!g.score.force_closure) return;
+    if (!g.score.force_closure) return false;
     stats_.extra["force_closure_grasps"] += 1;
+    if (g.score.accepted) {
+      stats_.extra["accepted_grasps"] += 1;
+      last_accepted_ = g;
+    }
     const bool better = best_.node < 0 || (g.score.accepted && !best_.score.accepted) ||
                         (g.score.accepted == best_.score.accepted && g.score.quality > best_.score.quality);
     if (better) {
       best_ = g;
-      stats_.quality_over_time.emplace_back(seconds(t0, Clock::now()), g.score.quality);
+      stats_.quality_over_time.emplace_back(g.found_at_s, g.score.quality);
     }
+    return g.score.accepted;
   }
 
-  Plan buildPlan(double total_time) {
+  std::vector<Eigen::VectorXd> prune(const std::vector<Eigen::VectorXd>& path) {
+    std::mt19937_64 prune_rng(rng_());
+    return prunePath(path, [this](const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
+      return validator_->isEdgeValid(a, b);
+    }, prune_rng, o_.pruning);
+  }
+
+  GraspingTrajectory acceptedTrajectory() {
+    if (!last_accepted_) throw Error("Grasp-RRT", "no accepted grasp yet");
+    GraspingTrajectory t;
+    t.path = tree_.pathTo(last_accepted_->node);
+    t.pruned_path = prune(t.path);
+    t.closing = last_accepted_->closing;
+    t.score = last_accepted_->score;
+    t.found_at_s = last_accepted_->found_at_s;
+    return t;
+  }
+
+  PlanStats stats() const {
+    PlanStats s = stats_;
+    s.iterations = iterations_;
+    s.total_time_s = iterations_ > 0 ? seconds(t0_, Clock::now()) : 0.0;
+    s.nodes = tree_.size();
+    s.collision_checks = world_.checkCount();
+    s.approach_sphere_counts = sphere_.filedCounts();
+    return s;
+  }
+
+  Plan plan() {
     Plan plan;
     plan.scene = scene_->source;
     plan.planner = "grasp-rrt";
@@ -177,37 +216,24 @@ class GraspRrtSearch {
                     {"sphere_faces", sphere_.faceCount()}, {"approach_max_translation", o_.approach.max_translation},
                     {"approach_max_rotation", o_.approach.max_rotation}, {"closing_step", o_.closing.step},
                     {"epsilon_ows", evaluator_.epsilonOws()}};
+    const double total_time = iterations_ > 0 ? seconds(t0_, Clock::now()) : 0.0;
     PlanArm arm;
     arm.hand = hand_.name;
     arm.group = group_.name;
     for (int j : group_.joints) arm.joint_names.push_back(scene_->robot->model.joints[j].name);
-    const RobotModel& m = scene_->robot->model;
     if (best_.node >= 0 && best_.score.accepted) {
       plan.status = "success";
       arm.path = tree_.pathTo(best_.node);
-      std::mt19937_64 prune_rng(rng_());
-      arm.pruned_path = prunePath(arm.path, [this](const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
-        return validator_->isEdgeValid(a, b);
-      }, prune_rng, o_.pruning);
-      PlanGrasp& g = arm.grasp;
-      g.hand = hand_.name;
-      g.preshape = hand_.preshapes[preshapeIndex()].name;
-      for (int qi : hand_.fingerQIndices()) g.hand_joint_values[m.joints[m.q_joints[qi]].name] = best_.closing.q[qi];
-      for (const auto& c : best_.closing.contacts) g.contacts.push_back({c.p_W, c.n_W, m.links[c.link].name});
-      g.epsilon = best_.score.epsilon;
-      g.quality = best_.score.quality;
-      g.force_closure = best_.score.force_closure;
+      arm.pruned_path = prune(arm.path);
+      arm.grasp = planGrasp(best_.closing, best_.score);
     } else {
       plan.status = "timeout";
       arm.grasp.hand = hand_.name;
     }
     plan.grasp = arm.grasp;
     plan.arms.push_back(arm);
-    stats_.total_time_s = total_time;
-    stats_.nodes = tree_.size();
-    stats_.collision_checks = world_.checkCount();
-    stats_.approach_sphere_counts = sphere_.filedCounts();
-    plan.stats = stats_;
+    plan.stats = stats();
+    plan.stats.total_time_s = total_time;
     if (o_.record_search) {
       search_.sphere_centre = sphere_.centre();
       search_.sphere_subdivisions = o_.sphere_subdivisions;
@@ -216,27 +242,65 @@ class GraspRrtSearch {
     return plan;
   }
 
+  PlanGrasp planGrasp(const HandClosingResult& closing, const GraspScore& score) const {
+    const RobotModel& m = scene_->robot->model;
+    PlanGrasp g;
+    g.hand = hand_.name;
+    g.preshape = hand_.preshapes[preshape_].name;
+    for (int qi : hand_.fingerQIndices()) g.hand_joint_values[m.joints[m.q_joints[qi]].name] = closing.q[qi];
+    for (const auto& c : closing.contacts) g.contacts.push_back({c.p_W, c.n_W, m.links[c.link].name});
+    g.epsilon = score.epsilon;
+    g.quality = score.quality;
+    g.force_closure = score.force_closure;
+    return g;
+  }
+
   std::shared_ptr<const Scene> scene_;
   GraspRrtOptions o_;
   const HandSpec& hand_;
   JointGroup group_;
+  int preshape_;
   CollisionWorld world_;
   std::mt19937_64 rng_;
+  std::uniform_real_distribution<double> u01_{0.0, 1.0};
   Tree tree_;
   ApproachSphere sphere_;
   GraspEvaluator evaluator_;
   std::unique_ptr<MotionValidator> validator_;
-  Eigen::VectorXd lower_, upper_;
+  Eigen::VectorXd q0_, lower_, upper_;
+  Clock::time_point t0_ = Clock::now();
+  long iterations_ = 0;
   FoundGrasp best_;
+  std::optional<FoundGrasp> last_accepted_;
   PlanStats stats_;
   PlanSearch search_;
 };
 
-}  // namespace
+GraspRrt::GraspRrt(std::shared_ptr<const Scene> scene, const GraspRrtOptions& options, std::uint64_t seed)
+    : impl_(std::make_unique<Impl>(std::move(scene), options, seed)) {}
+GraspRrt::~GraspRrt() = default;
+bool GraspRrt::step() { return impl_->step(); }
+GraspingTrajectory GraspRrt::acceptedTrajectory() { return impl_->acceptedTrajectory(); }
+long GraspRrt::iterations() const { return impl_->iterations_; }
+bool GraspRrt::solved() const { return impl_->best_.node >= 0 && impl_->best_.score.accepted; }
+Plan GraspRrt::plan() { return impl_->plan(); }
+const HandSpec& GraspRrt::hand() const { return impl_->hand_; }
+const JointGroup& GraspRrt::group() const { return impl_->group_; }
+const std::string& GraspRrt::preshapeName() const { return impl_->hand_.preshapes[impl_->preshape_].name; }
+const Eigen::VectorXd& GraspRrt::startConfiguration() const { return impl_->q0_; }
+PlanStats GraspRrt::stats() const { return impl_->stats(); }
+const GraspEvaluator& GraspRrt::evaluator() const { return impl_->evaluator_; }
 
 Plan planGraspRrt(std::shared_ptr<const Scene> scene, const GraspRrtOptions& options, std::uint64_t seed) {
-  GraspRrtSearch search(std::move(scene), options, seed);
-  return search.run();
+  GraspRrt search(std::move(scene), options, seed);
+  const bool anytime = options.anytime_s > 0.0;
+  const double budget = anytime ? options.anytime_s : options.timeout_s;
+  const auto t0 = Clock::now();
+  while (!(options.max_iterations > 0 && search.iterations() >= options.max_iterations) &&
+         !(budget > 0.0 && seconds(t0, Clock::now()) >= budget)) {
+    if (search.step() && !anytime) break;
+  }
+  return search.plan();
 }
 
 }  // namespace graspsim

@@ -10,18 +10,25 @@
 // The first grasp that is force closure with ϱ >= ϱ_min ends the search (or, in anytime mode,
 // the best one when the time is up); its tree path, pruned, is the plan.
 //
+// planGraspRrt runs the whole search. The GraspRrt class exposes it one iteration at a time,
+// for planners that drive several searches (the bimanual planner runs one per hand, keeps
+// them searching and collects every accepted grasping trajectory as it is found).
+//
 // No grasp set and no IK solver: the only robot-specific inputs are the URDF and the hand
 // description. Deterministic for a given seed when stopped by the iteration budget.
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "grasp/approach.h"
 #include "grasp/grasp_evaluation.h"
 #include "grasp/hand_closing.h"
 #include "motion/path_pruning.h"
 #include "plan/plan.h"
+#include "robot/robot.h"
 #include "scene/scene.h"
 
 namespace graspsim {
@@ -40,10 +47,61 @@ struct GraspRrtOptions {
   double sphere_radius = 0.6;        ///< m: nodes whose GCP lies within this of the object join the ApproachSphere
   int sphere_subdivisions = 2;       ///< 20 * 4^2 = 320 faces
   bool record_search = false;        ///< keep tree and approach edges in the plan (for pictures)
+  /// Accept a grasp when it has at least evaluation.min_contacts contacts on the object, without
+  /// its wrench space (the bimanual planner's sides: force closure is judged on the pair).
+  bool accept_by_contacts = false;
   ApproachOptions approach;
   HandClosingOptions closing;
   GraspEvaluationOptions evaluation;
   PruningOptions pruning;
+};
+
+/// A grasping trajectory: the tree path from the start to a grasping pose, its pruned version
+/// (planning-group coordinates, start first) and the grasp there.
+struct GraspingTrajectory {
+  std::vector<Eigen::VectorXd> path, pruned_path;
+  HandClosingResult closing;  ///< full configuration with the fingers closed, and the contacts
+  GraspScore score;           ///< contacts only (force_closure false, ε 0) under accept_by_contacts
+  double found_at_s = 0.0;    ///< since the search's first iteration
+};
+
+/// One Grasp-RRT search, advanced by step(). Owns its collision world and random generator, so
+/// that searches on different threads share nothing mutable (the Scene is read-only; the
+/// object wrench space cache is thread safe). Not thread-safe itself: one thread per instance.
+class GraspRrt {
+ public:
+  /// Throws Error for bad options (unknown hand, group, preshape) or an invalid start.
+  GraspRrt(std::shared_ptr<const Scene> scene, const GraspRrtOptions& options, std::uint64_t seed);
+  ~GraspRrt();
+  GraspRrt(const GraspRrt&) = delete;
+  GraspRrt& operator=(const GraspRrt&) = delete;
+
+  /// One iteration: a random extension, or with probability p_grasp a grasp attempt. True when
+  /// the iteration found an accepted grasp (then acceptedTrajectory() describes it).
+  bool step();
+  /// The trajectory to the grasp accepted by the last successful step(), its path pruned
+  /// (with this search's random generator and collision world: call it on the search's thread).
+  GraspingTrajectory acceptedTrajectory();
+
+  long iterations() const;
+  /// True once an accepted grasp has been found.
+  bool solved() const;
+  /// The result so far: the best grasp found, its path pruned ("success"), or "timeout".
+  Plan plan();
+
+  const HandSpec& hand() const;
+  const JointGroup& group() const;
+  const std::string& preshapeName() const;
+  /// Full start configuration: the scene's start with this hand in its preshape.
+  const Eigen::VectorXd& startConfiguration() const;
+  /// Search figures so far (times, counts, nodes, collision checks, ApproachSphere counts).
+  PlanStats stats() const;
+  const GraspEvaluator& evaluator() const;
+
+  struct Impl;
+
+ private:
+  std::unique_ptr<Impl> impl_;
 };
 
 /// Plans a reach-and-grasp motion. Returns a Plan with status "success" or "timeout" (no

@@ -1,0 +1,344 @@
+#include "planners/bimanual_grasp_rrt.h"
+
+#include <algorithm>
+#include <chrono>
+#include <condition_variable>
+#include <deque>
+#include <exception>
+#include <mutex>
+#include <optional>
+#include <stop_token>
+#include <thread>
+
+#include "collision/collision_world.h"
+#include "core/error.h"
+#include "motion/simultaneous_motion.h"
+
+namespace graspsim {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
+
+OwsCache& pairOwsCache() {
+  static OwsCache cache;  // thread safe; ε′ once per object and parameter set
+  return cache;
+}
+
+/// Grasping trajectories from the side threads to the main loop, plus the end of each thread
+/// (and the first error one of them hit).
+class TrajectoryQueue {
+ public:
+  void push(int side, GraspingTrajectory t) {
+    {
+      std::lock_guard lock(mutex_);
+      items_.emplace_back(side, std::move(t));
+    }
+    ready_.notify_one();
+  }
+  void finish(int /*side*/, std::exception_ptr error) {
+    {
+      std::lock_guard lock(mutex_);
+      ++finished_;
+      if (error && !error_) error_ = error;
+    }
+    ready_.notify_one();
+  }
+  enum class Wait { kItem, kTimeout, kAllFinished };
+  /// Waits until an item is there, every side has finished (and nothing is left), or `deadline`.
+  Wait pop(int sides, std::optional<Clock::time_point> deadline, std::pair<int, GraspingTrajectory>& out) {
+    std::unique_lock lock(mutex_);
+    auto done = [&] { return !items_.empty() || finished_ == sides || error_; };
+    if (deadline) {
+      if (!ready_.wait_until(lock, *deadline, done)) return Wait::kTimeout;
+    } else {
+      ready_.wait(lock, done);
+    }
+    if (error_) std::rethrow_exception(error_);
+    if (items_.empty()) return Wait::kAllFinished;
+    out = std::move(items_.front());
+    items_.pop_front();
+    return Wait::kItem;
+  }
+
+ private:
+  std::mutex mutex_;
+  std::condition_variable ready_;
+  std::deque<std::pair<int, GraspingTrajectory>> items_;
+  int finished_ = 0;
+  std::exception_ptr error_;
+};
+
+struct StoredTrajectory {
+  GraspingTrajectory trajectory;
+  HandGrasp grasp;
+};
+
+/// Alg. 4's main loop state: the stored trajectories of both sides and the pair checks.
+class PairFinder {
+ public:
+  PairFinder(std::shared_ptr<const Scene> scene, const std::array<const GraspRrt*, 2>& sides,
+             const BiGraspEvaluationOptions& evaluation, double resolution)
+      : sides_(sides), evaluator_(*scene, evaluation, pairOwsCache()), world_(scene), resolution_(resolution) {
+    // Both hands in their preshapes, the arms at the start.
+    q_base_ = scene->q_start;
+    for (const GraspRrt* s : sides) {
+      for (int qi : s->hand().fingerQIndices()) q_base_[qi] = s->startConfiguration()[qi];
+    }
+    const CollisionReport start = world_.check(q_base_);
+    if (!start.valid) throw Error(scene->source, "start configuration with both hands in their preshapes is invalid: " + start.describe());
+  }
+
+  /// Stores a new trajectory of `side` and pairs it with the other side's; returns the pair
+  /// (indices into stored(0), stored(1)) that passes, if one does.
+  std::optional<std::array<std::size_t, 2>> add(int side, GraspingTrajectory t) {
+    const auto t_start = Clock::now();
+    StoredTrajectory s{std::move(t), {}};
+    s.grasp = evaluator_.scoreHand(s.trajectory.closing.contacts);
+    stored_[side].push_back(std::move(s));
+    std::optional<std::array<std::size_t, 2>> found;
+    const int other = 1 - side;
+    for (std::size_t j = 0; j < stored_[other].size() && !found; ++j) {
+      std::array<std::size_t, 2> pair;
+      pair[side] = stored_[side].size() - 1;
+      pair[other] = j;
+      ++pairs_evaluated_;
+      const BiGraspScore score = evaluator_.evaluate(stored_[0][pair[0]].grasp, stored_[1][pair[1]].grasp);
+      extra_[std::string("pairs_") + toString(score.verdict)] += 1;
+      if (!score.accepted()) continue;
+      if (!armsClear(pair)) {
+        extra_["pairs_arm_collision"] += 1;
+        continue;
+      }
+      found = pair;
+      score_ = score;
+    }
+    pair_time_s_ += seconds(t_start, Clock::now());
+    return found;
+  }
+
+  const StoredTrajectory& stored(int side, std::size_t i) const { return stored_[side][i]; }
+  std::size_t storedCount(int side) const { return stored_[side].size(); }
+  const BiGraspScore& acceptedScore() const { return score_; }
+  const BiGraspEvaluator& evaluator() const { return evaluator_; }
+  const Eigen::VectorXd& baseConfiguration() const { return q_base_; }
+
+  void addStats(PlanStats& s) const {
+    for (const auto& [k, v] : extra_) s.extra[k] += v;
+    s.extra["pairs_evaluated"] += static_cast<double>(pairs_evaluated_);
+    s.extra["pair_time_s"] += pair_time_s_;
+    s.extra["pair_collision_checks"] += static_cast<double>(world_.checkCount());
+    s.collision_checks += world_.checkCount();
+  }
+
+ private:
+  /// No collision along both pruned paths moving together, nor with both hands closed at the end.
+  bool armsClear(const std::array<std::size_t, 2>& pair) {
+    std::vector<ArmMotion> arms;
+    for (int k = 0; k < 2; ++k) arms.push_back({&sides_[k]->group(), stored_[k][pair[k]].trajectory.pruned_path});
+    if (!checkSimultaneousMotion(world_, q_base_, arms, resolution_).valid) return false;
+    // The two-handed grasp: arms at their ends, both hands closed. The fingers touch the object
+    // by construction (each side checked its own hand there); everything else is checked.
+    Eigen::VectorXd q = q_base_;
+    for (int k = 0; k < 2; ++k) {
+      const GraspRrt& s = *sides_[k];
+      s.group().scatter(arms[k].path.back(), q);
+      for (int qi : s.hand().fingerQIndices()) q[qi] = stored_[k][pair[k]].trajectory.closing.q[qi];
+    }
+    CheckFilter filter;
+    filter.object = false;
+    return world_.check(q, filter).valid;
+  }
+
+  std::array<const GraspRrt*, 2> sides_;
+  BiGraspEvaluator evaluator_;
+  CollisionWorld world_;
+  double resolution_;
+  Eigen::VectorXd q_base_;
+  std::array<std::vector<StoredTrajectory>, 2> stored_;
+  BiGraspScore score_;
+  long pairs_evaluated_ = 0;
+  double pair_time_s_ = 0.0;
+  std::map<std::string, double> extra_;
+};
+
+PlanGrasp handGrasp(const Scene& scene, const GraspRrt& side, const HandClosingResult& closing, const GraspScore& score) {
+  const RobotModel& m = scene.robot->model;
+  PlanGrasp g;
+  g.hand = side.hand().name;
+  g.preshape = side.preshapeName();
+  for (int qi : side.hand().fingerQIndices()) g.hand_joint_values[m.joints[m.q_joints[qi]].name] = closing.q[qi];
+  for (const auto& c : closing.contacts) g.contacts.push_back({c.p_W, c.n_W, m.links[c.link].name});
+  g.epsilon = score.epsilon;
+  g.quality = score.quality;
+  g.force_closure = score.force_closure;
+  return g;
+}
+
+void sumStats(PlanStats& total, const PlanStats& s) {
+  total.rrt_time_s += s.rrt_time_s;
+  total.approach_time_s += s.approach_time_s;
+  total.score_time_s += s.score_time_s;
+  total.nodes += s.nodes;
+  total.collision_checks += s.collision_checks;
+  total.approach_trajectories += s.approach_trajectories;
+  total.grasp_scores += s.grasp_scores;
+  total.iterations += s.iterations;
+  for (const auto& [k, v] : s.extra) total.extra[k] += v;
+}
+
+}  // namespace
+
+bool isBimanualTask(const Scene& scene) { return scene.task.hands.size() == 2; }
+
+Plan planBimanualGraspRrt(std::shared_ptr<const Scene> scene, const BimanualGraspRrtOptions& o, std::uint64_t seed) {
+  // Which hands and groups.
+  std::array<std::string, 2> hands = o.hands;
+  for (int k = 0; k < 2; ++k) {
+    if (!hands[k].empty()) continue;
+    if (!isBimanualTask(*scene)) throw Error(scene->source, "task.hands: the bimanual planner needs two hands");
+    hands[k] = scene->task.hands[static_cast<std::size_t>(k)];
+  }
+  if (hands[0] == hands[1]) throw Error("--hand", "the bimanual planner needs two different hands, got '" + hands[0] + "' twice");
+  if (o.max_iterations < 0) throw Error("--iterations", "must be >= 0 (0: unlimited)");
+  if (!(o.timeout_s > 0.0) && o.max_iterations == 0)
+    throw Error("--timeout", "give a time-out or an iteration budget: an unbounded search may never end");
+
+  BiGraspEvaluationOptions evaluation = o.evaluation;
+  if (evaluation.min_contacts_per_hand <= 0) {
+    const std::size_t a = scene->robot->requireHand(hands[0], "--hand").fingers.size();
+    const std::size_t b = scene->robot->requireHand(hands[1], "--hand").fingers.size();
+    evaluation.min_contacts_per_hand = static_cast<int>(std::min(a, b));
+  }
+
+  // The two searches, each with its own random stream derived from the run seed.
+  std::mt19937_64 seeder(seed);
+  std::array<std::unique_ptr<GraspRrt>, 2> sides;
+  for (int k = 0; k < 2; ++k) {
+    GraspRrtOptions so = o.side;
+    so.hand = hands[k];
+    so.group = o.groups[k];
+    so.timeout_s = 0.0;
+    so.max_iterations = 0;
+    so.anytime_s = 0.0;
+    so.record_search = false;
+    so.evaluation.min_contacts = evaluation.min_contacts_per_hand;
+    so.evaluation.cone_sides = evaluation.cone_sides;
+    so.evaluation.ows_samples = evaluation.ows_samples;
+    so.evaluation.min_quality = 0.0;  // a hand alone need only be force closure, if anything
+    so.accept_by_contacts = !evaluation.single_hand_force_closure;
+    sides[static_cast<std::size_t>(k)] = std::make_unique<GraspRrt>(scene, so, seeder());
+  }
+  for (int a : sides[0]->group().q_indices)
+    for (int b : sides[1]->group().q_indices)
+      if (a == b)
+        throw Error("--group", "groups " + sides[0]->group().name + " and " + sides[1]->group().name +
+                                   " share joints: the bimanual planner needs independent arms");
+  PairFinder finder(scene, {sides[0].get(), sides[1].get()}, evaluation, o.pair_resolution_m);
+
+  const auto t0 = Clock::now();
+  const std::optional<Clock::time_point> deadline =
+      o.timeout_s > 0.0 ? std::optional(t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(o.timeout_s)))
+                        : std::nullopt;
+  auto exhausted = [&](const GraspRrt& s) { return o.max_iterations > 0 && s.iterations() >= o.max_iterations; };
+  std::optional<std::array<std::size_t, 2>> pair;
+
+  if (o.deterministic) {
+    // Alg. 4 with the two searches interleaved, one iteration each in turn.
+    while (!pair && !(exhausted(*sides[0]) && exhausted(*sides[1])) && !(deadline && Clock::now() >= *deadline)) {
+      for (int k = 0; k < 2 && !pair; ++k) {
+        GraspRrt& s = *sides[static_cast<std::size_t>(k)];
+        if (!exhausted(s) && s.step()) pair = finder.add(k, s.acceptedTrajectory());
+      }
+    }
+  } else {
+    TrajectoryQueue queue;
+    {
+      std::array<std::jthread, 2> threads;
+      for (int k = 0; k < 2; ++k) {
+        threads[static_cast<std::size_t>(k)] = std::jthread([&, k](std::stop_token stop) {
+          std::exception_ptr error;
+          try {
+            GraspRrt& s = *sides[static_cast<std::size_t>(k)];
+            while (!stop.stop_requested() && !exhausted(s))
+              if (s.step()) queue.push(k, s.acceptedTrajectory());
+          } catch (...) {
+            error = std::current_exception();
+          }
+          queue.finish(k, error);
+        });
+      }
+      auto stopAll = [&] {
+        for (auto& t : threads) t.request_stop();
+      };
+      try {
+        std::pair<int, GraspingTrajectory> item;
+        while (!pair) {
+          const TrajectoryQueue::Wait w = queue.pop(2, deadline, item);
+          if (w != TrajectoryQueue::Wait::kItem) break;
+          pair = finder.add(item.first, std::move(item.second));
+        }
+      } catch (...) {
+        stopAll();
+        throw;  // the jthreads join on the way out
+      }
+      stopAll();
+    }  // joined: the searches are idle from here on
+  }
+  const double total_time = seconds(t0, Clock::now());
+
+  // The plan.
+  Plan plan;
+  plan.scene = scene->source;
+  plan.planner = "bimanual-grasp-rrt";
+  plan.seed = seed;
+  const GraspRrtOptions& so = o.side;
+  plan.options = {{"grasp_probability", so.grasp_probability}, {"timeout_s", o.timeout_s},
+                  {"max_iterations", static_cast<double>(o.max_iterations)}, {"deterministic", o.deterministic ? 1.0 : 0.0},
+                  {"min_quality", evaluation.min_quality}, {"min_contacts_per_hand", evaluation.min_contacts_per_hand},
+                  {"single_hand_force_closure", evaluation.single_hand_force_closure ? 1.0 : 0.0},
+                  {"cone_sides", evaluation.cone_sides}, {"edge_resolution_m", so.edge_resolution_m},
+                  {"pair_resolution_m", o.pair_resolution_m}, {"extend_step", so.extend_step},
+                  {"sphere_radius", so.sphere_radius}, {"approach_max_translation", so.approach.max_translation},
+                  {"approach_max_rotation", so.approach.max_rotation}, {"closing_step", so.closing.step},
+                  {"epsilon_ows", finder.evaluator().epsilonOws()}};
+  const RobotModel& m = scene->robot->model;
+  plan.status = pair ? "success" : "timeout";
+  plan.grasp.hand = "both";
+  for (int k = 0; k < 2; ++k) {
+    const GraspRrt& s = *sides[static_cast<std::size_t>(k)];
+    PlanArm arm;
+    arm.hand = s.hand().name;
+    arm.group = s.group().name;
+    for (int j : s.group().joints) arm.joint_names.push_back(m.joints[j].name);
+    arm.grasp.hand = s.hand().name;
+    if (pair) {
+      const StoredTrajectory& st = finder.stored(k, (*pair)[static_cast<std::size_t>(k)]);
+      arm.path = st.trajectory.path;
+      arm.pruned_path = st.trajectory.pruned_path;
+      // The hand's own wrench-space figures, for the record.
+      arm.grasp = handGrasp(*scene, s, st.trajectory.closing, finder.evaluator().score(st.trajectory.closing.contacts));
+      plan.grasp.hand_joint_values.insert(arm.grasp.hand_joint_values.begin(), arm.grasp.hand_joint_values.end());
+      plan.grasp.contacts.insert(plan.grasp.contacts.end(), arm.grasp.contacts.begin(), arm.grasp.contacts.end());
+    }
+    plan.arms.push_back(std::move(arm));
+    PlanStats side = s.stats();
+    side.extra["trajectories"] = static_cast<double>(finder.storedCount(k));
+    plan.hand_stats[s.hand().name] = side;
+    sumStats(plan.stats, side);
+  }
+  if (pair) {
+    const GraspScore& c = finder.acceptedScore().combined;
+    plan.grasp.epsilon = c.epsilon;
+    plan.grasp.quality = c.quality;
+    plan.grasp.force_closure = c.force_closure;
+    plan.stats.quality_over_time.emplace_back(total_time, c.quality);
+  }
+  finder.addStats(plan.stats);
+  plan.stats.total_time_s = total_time;
+  return plan;
+}
+
+}  // namespace graspsim
