@@ -23,8 +23,12 @@ graspsim_add_gtest(unit_tests unit
   unit/grasp_rrt_test.cpp
   unit/wrench_space_test.cpp
 )
-# The bimanual planner (label bimanual); also built alone under ThreadSanitizer by tools/test-tsan.
-graspsim_add_gtest(bimanual_tests bimanual unit/bimanual_test.cpp)
+# The bimanual planner (label bimanual). It needs only the planner library, so that
+# tools/test-tsan can build it alone under ThreadSanitizer.
+add_executable(bimanual_tests unit/bimanual_test.cpp)
+target_link_libraries(bimanual_tests PRIVATE graspsim::planner GTest::gtest_main)
+target_compile_definitions(bimanual_tests PRIVATE GRASPSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(bimanual_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} PROPERTIES LABELS bimanual DISCOVERY_TIMEOUT 60)
 # Off-screen rendering (OSMesa) and physics validation (Bullet dynamics) run alone with
 # ctest -L render / -L physics.
 graspsim_add_gtest(render_tests render unit/render_test.cpp)

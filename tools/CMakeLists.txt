@@ -12,6 +12,8 @@ add_executable(graspsim
   graspsim/cmd_quality.cpp
   graspsim/cmd_simulate.cpp
   graspsim/cmd_run.cpp
+  graspsim/bimanual_cli.cpp
+  graspsim/plan_checks_bimanual.cpp
 )
 target_compile_definitions(graspsim PRIVATE GRASPSIM_VERSION="${PROJECT_VERSION}")
 target_link_libraries(graspsim PRIVATE graspsim::planner graspsim::sim CLI11::CLI11 nlohmann_json::nlohmann_json)

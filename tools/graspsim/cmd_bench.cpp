@@ -1,6 +1,7 @@
 // graspsim bench --scene NAME|FILE [--runs N] [--timeout S] [--min-quality Q] [--hand H]
 //                [--seed S0] [--out runs.jsonl]
-// Runs Grasp-RRT with seeds S0, S0+1, ... and prints a table in the layout of the paper's
+// Runs Grasp-RRT (the bimanual one for a two-hand task, see bimanual_cli.h) with seeds S0,
+// S0+1, ... and prints a table in the layout of the paper's
 // Table I (total, RRT, approach and scoring times; approach trajectories; grasp scores) with
 // the success rate and medians over the solved runs. One JSON object per run goes to --out
 // (or nowhere); a progress line goes to stderr when it is a terminal.
@@ -15,6 +16,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
+#include "bimanual_cli.h"
 #include "commands.h"
 #include "core/error.h"
 #include "planners/grasp_rrt.h"
@@ -28,6 +30,7 @@ struct BenchOptions {
   int runs = 50;
   unsigned long long seed = 1;
   double timeout = 10.0, min_quality = 0.0;
+  BimanualCliOptions bimanual;
 };
 
 double median(std::vector<double> v) {
@@ -59,12 +62,13 @@ int runBench(const BenchOptions& o) {
   rrt.hand = o.hand;
   rrt.timeout_s = o.timeout;
   rrt.evaluation.min_quality = o.min_quality;
+  const bool bimanual = useBimanualPlanner("grasp-rrt", *scene, o.hand);
   const bool tty = isatty(STDERR_FILENO);
   std::vector<double> total, t_rrt, t_app, t_score, n_app, n_score, quality;
   int solved = 0;
   for (int r = 0; r < o.runs; ++r) {
     const unsigned long long seed = o.seed + static_cast<unsigned long long>(r);
-    const Plan plan = planGraspRrt(scene, rrt, seed);
+    const Plan plan = bimanual ? planBimanual(scene, rrt, o.bimanual, seed) : planGraspRrt(scene, rrt, seed);
     const PlanStats& s = plan.stats;
     if (plan.success()) {
       ++solved;
@@ -94,9 +98,11 @@ int runBench(const BenchOptions& o) {
   }
   if (tty) std::cerr << '\n';
   std::cout << std::fixed << std::setprecision(3);
-  std::cout << "Grasp-RRT on " << scene->name << " (hand " << (o.hand.empty() ? scene->task.hands.front() : o.hand)
+  std::cout << (bimanual ? "Bimanual Grasp-RRT on " : "Grasp-RRT on ") << scene->name << " (hand "
+            << (bimanual ? std::string("both") : o.hand.empty() ? scene->task.hands.front() : o.hand)
             << ", min quality " << o.min_quality << ", time-out " << o.timeout << " s, seeds " << o.seed << ".."
             << o.seed + o.runs - 1 << ")\n";
+  if (bimanual) std::cout << bimanualSettings(*scene, o.bimanual) << '\n';
   std::cout << "solved " << solved << "/" << o.runs << "; medians over the solved runs:\n";
   std::cout << "| total (s) | RRT (s) | approach (s) | scoring (s) | approach trajectories | grasp scores | quality |\n"
                "|---|---|---|---|---|---|---|\n";
@@ -122,6 +128,7 @@ void addBenchCommand(CLI::App& root, int& exit_code) {
   sub->add_option("--min-quality", o->min_quality, "Minimum grasp quality (0: any force-closure grasp)")->capture_default_str();
   sub->add_option("--hand", o->hand, "Hand (default: the scene task's)");
   sub->add_option("--out", o->out, "Write one JSON object per run to this file");
+  addBimanualOptions(*sub, o->bimanual);
   sub->callback([o, &exit_code] { exit_code = runBench(*o); });
 }
 

@@ -1,6 +1,6 @@
 // graspsim run SCENE [--seed N] [--timeout S] [--min-quality Q] [--out DIR]: plan with
-// Grasp-RRT, validate the plan, replay it in Bullet, and write DIR/plan.json and
-// DIR/verdict.json. Exit 0 when a valid plan's grasp held, 1 otherwise (no plan, invalid, dropped).
+// Grasp-RRT (the bimanual one for a two-hand task), validate the plan, replay it in Bullet,
+// and write DIR/plan.json and DIR/verdict.json. Exit 0 when a valid plan's grasp held, 1 otherwise (no plan, invalid, dropped).
 
 #include <filesystem>
 #include <fstream>
@@ -8,6 +8,7 @@
 #include <iostream>
 #include <memory>
 
+#include "bimanual_cli.h"
 #include "commands.h"
 #include "core/error.h"
 #include "dynamics/lift_test.h"
@@ -35,8 +36,9 @@ int runRun(const RunOptions& o) {
   GraspRrtOptions rrt;
   rrt.timeout_s = o.timeout;
   rrt.evaluation.min_quality = o.min_quality;
-  rrt.record_search = true;
-  const Plan plan = planGraspRrt(scene, rrt, o.seed);
+  const bool bimanual = useBimanualPlanner("grasp-rrt", *scene, "");
+  rrt.record_search = !bimanual;  // the bimanual planner records no search
+  const Plan plan = bimanual ? planBimanual(scene, rrt, {}, o.seed) : planGraspRrt(scene, rrt, o.seed);
   savePlan(plan, plan_file);
   std::cout << std::fixed << std::setprecision(3) << "plan: " << plan.status << " in " << plan.stats.total_time_s << " s -> "
             << plan_file << '\n';

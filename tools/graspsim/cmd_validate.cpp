@@ -1,7 +1,8 @@
 // graspsim validate SCENE PLAN [--resolution M] [--json]: checks a plan independently of the
 // planner: the start configuration, every waypoint and every edge of the pruned path at a
 // finer resolution than planning, the joint limits, and the closed-hand configuration against
-// everything but the target object. Prints what fails; exit 0 valid, 1 invalid, 2 bad input.
+// everything but the target object; for two arms also both moving together and both hands
+// closed. Prints what fails; exit 0 valid, 1 invalid, 2 bad input.
 
 #include <iostream>
 #include <memory>
@@ -61,6 +62,7 @@ std::vector<std::string> planProblems(const std::shared_ptr<const Scene>& scene_
       if (!r.valid) problems.push_back(arm.hand + " arm: closed hand at the grasp: " + r.describe());
     }
   }
+  for (auto& p : simultaneousMotionProblems(scene_ptr, plan, resolution, plan_file)) problems.push_back(std::move(p));
   return problems;
 }
 

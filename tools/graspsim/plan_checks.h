@@ -17,4 +17,10 @@ namespace graspsim::cli {
 std::vector<std::string> planProblems(const std::shared_ptr<const Scene>& scene, const Plan& plan, double resolution,
                                       const std::string& plan_file);
 
+/// For plans with several arms (bimanual), part of planProblems: the arms' pruned paths moving
+/// together (timed as the bimanual planner times them), arm against arm included, at `resolution`,
+/// and the final grasp with every hand closed. Empty for a single arm (plan_checks_bimanual.cpp).
+std::vector<std::string> simultaneousMotionProblems(const std::shared_ptr<const Scene>& scene, const Plan& plan,
+                                                    double resolution, const std::string& plan_file);
+
 }  // namespace graspsim::cli
