@@ -229,4 +229,27 @@ TEST(Cli, BadInputGivesOneLineAndExitCode2) {
   }
 }
 
+TEST(Cli, BimanualPlanOnTheWokValidates) {
+  const auto dir = scratch();
+  const std::string scene = q(src("scenes/sideboard_wok.yaml"));
+  const std::string plan = q((dir / "plan.json").string());
+  const CliRun p = graspsim("plan " + scene + " --deterministic --seed 1 --iterations 6000 --timeout 0 --out " + plan);
+  ASSERT_EQ(p.code, 0) << p.err;
+  const auto j = nlohmann::json::parse(slurp(dir / "plan.json"));
+  EXPECT_EQ(j["planner"], "bimanual-grasp-rrt");
+  ASSERT_EQ(j["arms"].size(), 2u);
+  EXPECT_EQ(j["arms"][0]["hand"], "left");
+  EXPECT_EQ(j["arms"][1]["hand"], "right");
+  EXPECT_EQ(j["grasp"]["hand"], "both");
+  EXPECT_TRUE(j["grasp"]["force_closure"].get<bool>());
+  EXPECT_TRUE(j["stats"]["hands"].contains("left") && j["stats"]["hands"].contains("right"));
+  const CliRun v = graspsim("validate " + scene + " " + plan + " --json");
+  EXPECT_EQ(v.code, 0) << v.out;
+  EXPECT_TRUE(nlohmann::json::parse(v.out)["valid"].get<bool>()) << v.out;
+  // Options the bimanual planner does not have are refused.
+  const CliRun anytime = graspsim("plan " + scene + " --anytime 1");
+  EXPECT_EQ(anytime.code, 2);
+  EXPECT_EQ(anytime.errLines(), 1) << anytime.err;
+}
+
 }  // namespace
