@@ -247,6 +247,19 @@ TEST(BimanualGraspRrtContract, DeterministicModeReproducesThePlan) {
   EXPECT_EQ(a.grasp.quality, b.grasp.quality);
   EXPECT_EQ(a.stats.nodes, b.stats.nodes);
   EXPECT_EQ(a.stats.iterations, b.stats.iterations);
+  // The plan file keeps both arms and each side's figures.
+  const Plan c = planFromJson(planToJson(a), "plan.json");
+  ASSERT_EQ(c.arms.size(), 2u);
+  EXPECT_EQ(c.arms[1].hand, a.arms[1].hand);
+  EXPECT_EQ(c.arms[1].pruned_path.size(), a.arms[1].pruned_path.size());
+  EXPECT_EQ(c.grasp.contacts.size(), a.grasp.contacts.size());
+  ASSERT_EQ(c.hand_stats.size(), 2u);
+  for (const auto& [hand, st] : a.hand_stats) {
+    ASSERT_TRUE(c.hand_stats.count(hand)) << hand;
+    EXPECT_EQ(c.hand_stats.at(hand).nodes, st.nodes);
+    EXPECT_EQ(c.hand_stats.at(hand).extra, st.extra);
+  }
+  EXPECT_EQ(c.stats.extra.at("pairs_evaluated"), a.stats.extra.at("pairs_evaluated"));
 }
 
 TEST(BimanualGraspRrtContract, TwoThreadsFindAValidPlan) {
