@@ -30,7 +30,8 @@ Eigen::VectorXd sampleTimedPath(const std::vector<Eigen::VectorXd>& path, const 
   if (path.empty() || path.size() != times.size()) throw Error("timed path", "waypoints and times differ in number");
   if (t <= times.front()) return path.front();
   if (t >= times.back()) return path.back();
-  const std::size_t i = static_cast<std::size_t>(std::upper_bound(times.begin(), times.end(), t) - times.begin());  // times[i-1] <= t < times[i]
+  // times[i-1] <= t < times[i]
+  const auto i = static_cast<std::size_t>(std::upper_bound(times.begin(), times.end(), t) - times.begin());
   const double span = times[i] - times[i - 1];
   const double s = span > 0.0 ? (t - times[i - 1]) / span : 1.0;
   return path[i - 1] + s * (path[i] - path[i - 1]);
@@ -70,7 +71,8 @@ SimultaneousCheck checkSimultaneousMotion(CollisionWorld& world, const Eigen::Ve
   SimultaneousCheck result;
   auto configurationAt = [&](double t) {
     Eigen::VectorXd q = q_base;
-    for (std::size_t a = 0; a < arms.size(); ++a) arms[a].group->scatter(sampleTimedPath(arms[a].path, timing.times[a], t), q);
+    for (std::size_t a = 0; a < arms.size(); ++a)
+      arms[a].group->scatter(sampleTimedPath(arms[a].path, timing.times[a], t), q);
     return q;
   };
   auto check = [&](double t) {

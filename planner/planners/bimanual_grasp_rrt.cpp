@@ -88,7 +88,8 @@ class PairFinder {
       for (int qi : s->hand().fingerQIndices()) q_base_[qi] = s->startConfiguration()[qi];
     }
     const CollisionReport start = world_.check(q_base_);
-    if (!start.valid) throw Error(scene->source, "start configuration with both hands in their preshapes is invalid: " + start.describe());
+    if (!start.valid)
+      throw Error(scene->source, "start configuration with both hands in their preshapes is invalid: " + start.describe());
   }
 
   /// Stores a new trajectory of `side` and pairs it with the other side's; returns the pair
@@ -164,7 +165,8 @@ class PairFinder {
   std::map<std::string, double> extra_;
 };
 
-PlanGrasp handGrasp(const Scene& scene, const GraspRrt& side, const HandClosingResult& closing, const GraspScore& score) {
+PlanGrasp handGrasp(const Scene& scene, const GraspRrt& side, const HandClosingResult& closing,
+                    const GraspScore& score) {
   const RobotModel& m = scene.robot->model;
   PlanGrasp g;
   g.hand = side.hand().name;
@@ -201,7 +203,8 @@ Plan planBimanualGraspRrt(std::shared_ptr<const Scene> scene, const BimanualGras
     if (!isBimanualTask(*scene)) throw Error(scene->source, "task.hands: the bimanual planner needs two hands");
     hands[k] = scene->task.hands[static_cast<std::size_t>(k)];
   }
-  if (hands[0] == hands[1]) throw Error("--hand", "the bimanual planner needs two different hands, got '" + hands[0] + "' twice");
+  if (hands[0] == hands[1])
+    throw Error("--hand", "the bimanual planner needs two different hands, got '" + hands[0] + "' twice");
   if (o.max_iterations < 0) throw Error("--iterations", "must be >= 0 (0: unlimited)");
   if (!(o.timeout_s > 0.0) && o.max_iterations == 0)
     throw Error("--timeout", "give a time-out or an iteration budget: an unbounded search may never end");
@@ -239,9 +242,8 @@ Plan planBimanualGraspRrt(std::shared_ptr<const Scene> scene, const BimanualGras
   PairFinder finder(scene, {sides[0].get(), sides[1].get()}, evaluation, o.pair_resolution_m);
 
   const auto t0 = Clock::now();
-  const std::optional<Clock::time_point> deadline =
-      o.timeout_s > 0.0 ? std::optional(t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(o.timeout_s)))
-                        : std::nullopt;
+  std::optional<Clock::time_point> deadline;
+  if (o.timeout_s > 0.0) deadline = t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(o.timeout_s));
   auto exhausted = [&](const GraspRrt& s) { return o.max_iterations > 0 && s.iterations() >= o.max_iterations; };
   std::optional<std::array<std::size_t, 2>> pair;
 
@@ -296,7 +298,8 @@ Plan planBimanualGraspRrt(std::shared_ptr<const Scene> scene, const BimanualGras
   plan.seed = seed;
   const GraspRrtOptions& so = o.side;
   plan.options = {{"grasp_probability", so.grasp_probability}, {"timeout_s", o.timeout_s},
-                  {"max_iterations", static_cast<double>(o.max_iterations)}, {"deterministic", o.deterministic ? 1.0 : 0.0},
+                  {"max_iterations", static_cast<double>(o.max_iterations)},
+                  {"deterministic", o.deterministic ? 1.0 : 0.0},
                   {"min_quality", evaluation.min_quality}, {"min_contacts_per_hand", evaluation.min_contacts_per_hand},
                   {"single_hand_force_closure", evaluation.single_hand_force_closure ? 1.0 : 0.0},
                   {"cone_sides", evaluation.cone_sides}, {"edge_resolution_m", so.edge_resolution_m},

@@ -50,7 +50,8 @@ struct BimanualGraspRrtOptions {
 /// Plans a two-handed reach-and-grasp motion. Returns a Plan with status "success" or "timeout".
 /// Throws Error for bad options (unknown hand, group, preshape, a hand given twice, groups that
 /// share joints) or an invalid start configuration; an error inside a search thread is rethrown.
-Plan planBimanualGraspRrt(std::shared_ptr<const Scene> scene, const BimanualGraspRrtOptions& options, std::uint64_t seed);
+Plan planBimanualGraspRrt(std::shared_ptr<const Scene> scene, const BimanualGraspRrtOptions& options,
+                          std::uint64_t seed);
 
 /// True if the scene's task uses two hands (the bimanual planner's case).
 bool isBimanualTask(const Scene& scene);

@@ -25,7 +25,9 @@ namespace {
 using test::errorOf;
 using test::sourcePath;
 
-std::shared_ptr<const Scene> scene(const char* name) { return loadScene(sourcePath(std::string("scenes/") + name + ".yaml")); }
+std::shared_ptr<const Scene> scene(const char* name) {
+  return loadScene(sourcePath(std::string("scenes/") + name + ".yaml"));
+}
 
 // ---- BiGraspEvaluation ----------------------------------------------------------------------
 
@@ -93,7 +95,8 @@ TEST(BimanualEvaluation, SingleHandForceClosureAndMinimumQuality) {
   o.single_hand_force_closure = true;
   const BiGraspEvaluator strict(*s, o, cache);
   const auto left = canSideContacts(*s, std::numbers::pi, 0.35, 5), right = canSideContacts(*s, 0.0, 0.35, 5);
-  EXPECT_EQ(strict.evaluate(strict.scoreHand(left), strict.scoreHand(right)).verdict, BiGraspVerdict::kHandNotForceClosure);
+  EXPECT_EQ(strict.evaluate(strict.scoreHand(left), strict.scoreHand(right)).verdict,
+            BiGraspVerdict::kHandNotForceClosure);
   // Hands that wrap around the can (contacts over ±100 deg) hold on their own.
   const auto wrap_left = canSideContacts(*s, std::numbers::pi, 1.75, 7), wrap_right = canSideContacts(*s, 0.0, 1.75, 7);
   ASSERT_TRUE(strict.score(wrap_left).force_closure);
@@ -140,7 +143,8 @@ TEST(SimultaneousMotion, FindsArmsThatMeetThoughEachAloneIsFree) {
   std::mt19937_64 rng(3);
   auto sample = [&](const JointGroup& g) {
     Eigen::VectorXd q(g.size());
-    for (int i = 0; i < g.size(); ++i) q[i] = std::uniform_real_distribution<double>(lo[g.q_indices[i]], hi[g.q_indices[i]])(rng);
+    for (int i = 0; i < g.size(); ++i)
+      q[i] = std::uniform_real_distribution<double>(lo[g.q_indices[i]], hi[g.q_indices[i]])(rng);
     return q;
   };
   for (int attempt = 0; attempt < 20000; ++attempt) {
@@ -242,7 +246,8 @@ TEST(BimanualGraspRrtContract, DeterministicModeReproducesThePlan) {
     ASSERT_EQ(a.arms[k].path.size(), b.arms[k].path.size());
     for (std::size_t i = 0; i < a.arms[k].path.size(); ++i) EXPECT_EQ(a.arms[k].path[i], b.arms[k].path[i]);
     ASSERT_EQ(a.arms[k].pruned_path.size(), b.arms[k].pruned_path.size());
-    for (std::size_t i = 0; i < a.arms[k].pruned_path.size(); ++i) EXPECT_EQ(a.arms[k].pruned_path[i], b.arms[k].pruned_path[i]);
+    for (std::size_t i = 0; i < a.arms[k].pruned_path.size(); ++i)
+      EXPECT_EQ(a.arms[k].pruned_path[i], b.arms[k].pruned_path[i]);
   }
   EXPECT_EQ(a.grasp.quality, b.grasp.quality);
   EXPECT_EQ(a.stats.nodes, b.stats.nodes);

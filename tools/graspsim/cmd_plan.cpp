@@ -60,10 +60,13 @@ int runPlan(const PlanOptions& o) {
     std::cerr << std::fixed << std::setprecision(3) << "graspsim plan: " << plan.status << " in " << s.total_time_s
               << " s (rrt " << s.rrt_time_s << ", approach " << s.approach_time_s << ", score " << s.score_time_s << "), "
               << s.nodes << " nodes, " << s.approach_trajectories << " approaches, " << s.grasp_scores << " grasp scores";
-    if (plan.success())
+    if (plan.success()) {
       std::cerr << "; grasp: " << plan.grasp.contacts.size() << " contacts, quality " << std::setprecision(4)
-                << plan.grasp.quality << ", pruned path " << plan.arms[0].pruned_path.size() << " waypoints"
-                << (plan.arms.size() > 1 ? " (" + plan.arms[0].hand + "), " + std::to_string(plan.arms[1].pruned_path.size()) + " (" + plan.arms[1].hand + ")" : "");
+                << plan.grasp.quality << ", pruned path " << plan.arms[0].pruned_path.size() << " waypoints";
+      for (std::size_t k = 1; k < plan.arms.size(); ++k)  // bimanual: one path per arm
+        std::cerr << (k == 1 ? " (" + plan.arms[0].hand + ")" : "") << ", " << plan.arms[k].pruned_path.size() << " ("
+                  << plan.arms[k].hand << ")";
+    }
     std::cerr << (o.out.empty() ? "" : "; wrote " + o.out) << '\n';
   }
   return plan.success() ? 0 : 1;

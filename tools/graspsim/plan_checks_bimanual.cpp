@@ -34,11 +34,13 @@ std::vector<std::string> simultaneousMotionProblems(const std::shared_ptr<const 
     for (std::size_t b = a + 1; b < arms.size(); ++b)
       for (int qa : arms[a].group->q_indices)
         for (int qb : arms[b].group->q_indices)
-          if (qa == qb) throw Error(plan_file, "arms: " + plan.arms[a].hand + " and " + plan.arms[b].hand + " share joints");
+          if (qa == qb)
+            throw Error(plan_file, "arms: " + plan.arms[a].hand + " and " + plan.arms[b].hand + " share joints");
   CollisionWorld world(scene);
   const SimultaneousCheck together = checkSimultaneousMotion(world, q_open, arms, resolution);
   if (!together.valid)
-    problems.push_back("arms moving together: at t = " + std::to_string(together.t) + " s: " + together.report.describe());
+    problems.push_back("arms moving together: at t = " + std::to_string(together.t) + " s: " +
+                       together.report.describe());
   Eigen::VectorXd q = q_open;
   for (std::size_t k = 0; k < arms.size(); ++k) {
     arms[k].group->scatter(arms[k].path.back(), q);
