@@ -22,11 +22,6 @@ using Clock = std::chrono::steady_clock;
 
 double seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
 
-OwsCache& pairOwsCache() {
-  static OwsCache cache;  // thread safe; ε′ once per object and parameter set
-  return cache;
-}
-
 /// Grasping trajectories from the side threads to the main loop, plus the end of each thread
 /// (and the first error one of them hit).
 class TrajectoryQueue {
@@ -81,7 +76,7 @@ class PairFinder {
  public:
   PairFinder(std::shared_ptr<const Scene> scene, const std::array<const GraspRrt*, 2>& sides,
              const BiGraspEvaluationOptions& evaluation, double resolution)
-      : sides_(sides), evaluator_(*scene, evaluation, pairOwsCache()), world_(scene), resolution_(resolution) {
+      : sides_(sides), evaluator_(*scene, evaluation, sharedOwsCache()), world_(scene), resolution_(resolution) {
     // Both hands in their preshapes, the arms at the start.
     q_base_ = scene->q_start;
     for (const GraspRrt* s : sides) {

@@ -11,18 +11,16 @@
 
 namespace graspsim {
 
+OwsCache& sharedOwsCache() {
+  static OwsCache cache;
+  return cache;
+}
+
 namespace {
 
 using Clock = std::chrono::steady_clock;
 
 double seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
-
-/// ε′ depends only on the object mesh and the wrench parameters: compute it once per process
-/// (OwsCache is thread safe).
-OwsCache& sharedOwsCache() {
-  static OwsCache cache;
-  return cache;
-}
 
 /// A grasp found during the search.
 struct FoundGrasp {
