@@ -298,7 +298,9 @@ Plan planGraspRrt(std::shared_ptr<const Scene> scene, const GraspRrtOptions& opt
          !(budget > 0.0 && seconds(t0, Clock::now()) >= budget)) {
     if (search.step() && !anytime) break;
   }
-  return search.plan();
+  Plan plan = search.plan();
+  plan.seed = seed;
+  return plan;
 }
 
 }  // namespace graspsim
