@@ -1,7 +1,8 @@
 // graspsim run SCENE [--seed N] [--timeout S] [--iterations N] [--min-quality Q] [--out DIR] [--frames DIR]
-//              [--summary FILE.png]: plan with Grasp-RRT, validate the plan, replay it in Bullet,
-// and write DIR/plan.json and DIR/verdict.json; optionally the replay as PNG frames and one
-// picture of the plan with the paper's overlays (of the search alone when no grasp was found).
+//              [--summary FILE.png]: plan with Grasp-RRT (the bimanual one for a two-hand task),
+// validate the plan, replay it in Bullet, and write DIR/plan.json and DIR/verdict.json;
+// optionally the replay as PNG frames and one picture of the plan with the paper's overlays
+// (of the search alone when no grasp was found).
 // Exit 0 when a valid plan's grasp held, 1 otherwise (no plan, invalid, dropped).
 
 #include <filesystem>
@@ -10,6 +11,7 @@
 #include <iostream>
 #include <memory>
 
+#include "bimanual_cli.h"
 #include "commands.h"
 #include "core/error.h"
 #include "dynamics/lift_test.h"
@@ -36,9 +38,9 @@ struct RunOptions {
 void writeSummary(const Scene& scene, const Plan& plan, const RunOptions& o, const std::string& plan_file) {
   using render::Overlay;
   const bool grasp = plan.success();
-  const std::vector<Overlay> overlays = grasp ? std::vector<Overlay>{Overlay::Tree, Overlay::Approach, Overlay::Path,
-                                                                     Overlay::Cones, Overlay::Sphere}
-                                              : std::vector<Overlay>{Overlay::Tree, Overlay::Approach, Overlay::Sphere};
+  std::vector<Overlay> overlays;
+  if (!plan.search.empty()) overlays = {Overlay::Tree, Overlay::Approach, Overlay::Sphere};  // the bimanual planner records none
+  if (grasp) overlays.insert(overlays.end(), {Overlay::Path, Overlay::Cones});
   const Camera* cam = scene.findCamera(o.frames.camera);
   if (!cam) throw Error("--camera", "scene '" + scene.name + "' has no camera '" + o.frames.camera + "'");
   const Eigen::VectorXd q =
@@ -64,8 +66,9 @@ int runRun(const RunOptions& o) {
   rrt.timeout_s = o.timeout;
   rrt.max_iterations = o.iterations;
   rrt.evaluation.min_quality = o.min_quality;
-  rrt.record_search = true;
-  const Plan plan = planGraspRrt(scene, rrt, o.seed);
+  const bool bimanual = useBimanualPlanner("grasp-rrt", *scene, "");
+  rrt.record_search = !bimanual;  // the bimanual planner records no search
+  const Plan plan = bimanual ? planBimanual(scene, rrt, {}, o.seed) : planGraspRrt(scene, rrt, o.seed);
   savePlan(plan, plan_file);
   std::cout << std::fixed << std::setprecision(3) << "plan: " << plan.status << " in " << plan.stats.total_time_s << " s -> "
             << plan_file << '\n';
