@@ -57,6 +57,7 @@ struct GraspRrt::Impl {
     const CollisionReport start = world_.check(q0_);
     if (!start.valid) throw Error(scene_->source, "start configuration is invalid: " + start.describe());
     validator_ = std::make_unique<MotionValidator>(world_, group_, o.edge_resolution_m);
+    solution_validator_ = std::make_unique<MotionValidator>(world_, group_, o.solution_resolution_m);
     lower_ = group_.gather(scene_->robot->model.lowerLimits());
     upper_ = group_.gather(scene_->robot->model.upperLimits());
     addNode(group_.gather(q0_), -1, false);
@@ -151,7 +152,7 @@ struct GraspRrt::Impl {
     if (o_.accept_by_contacts) {
       // The wrench space is the pair's business: count the contacts only.
       g.score.contacts = contacts;
-      g.score.accepted = contacts >= o_.evaluation.min_contacts;
+      g.score.accepted = contacts >= o_.evaluation.min_contacts && pathPassesSolutionCheck(node);
       if (!g.score.accepted) return false;
       stats_.extra["accepted_grasps"] += 1;
       last_accepted_ = g;
@@ -160,6 +161,7 @@ struct GraspRrt::Impl {
     }
     g.score = evaluator_.score(g.closing.contacts);
     if (!g.score.force_closure) return false;
+    if (g.score.accepted && !pathPassesSolutionCheck(node)) g.score.accepted = false;
     stats_.extra["force_closure_grasps"] += 1;
     if (g.score.accepted) {
       stats_.extra["accepted_grasps"] += 1;
@@ -174,10 +176,21 @@ struct GraspRrt::Impl {
     return g.score.accepted;
   }
 
+  /// The tree path to `node`, edge by edge at the solution resolution.
+  bool pathPassesSolutionCheck(int node) {
+    const std::vector<Eigen::VectorXd> path = tree_.pathTo(node);
+    for (std::size_t i = 1; i < path.size(); ++i)
+      if (!solution_validator_->isEdgeValid(path[i - 1], path[i])) {
+        stats_.extra["grasps_failing_solution_check"] += 1;
+        return false;
+      }
+    return true;
+  }
+
   std::vector<Eigen::VectorXd> prune(const std::vector<Eigen::VectorXd>& path) {
     std::mt19937_64 prune_rng(rng_());
     return prunePath(path, [this](const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
-      return validator_->isEdgeValid(a, b);
+      return solution_validator_->isEdgeValid(a, b);
     }, prune_rng, o_.pruning);
   }
 
@@ -210,6 +223,7 @@ struct GraspRrt::Impl {
                     {"max_iterations", static_cast<double>(o_.max_iterations)}, {"anytime_s", o_.anytime_s},
                     {"min_quality", o_.evaluation.min_quality}, {"min_contacts", o_.evaluation.min_contacts},
                     {"cone_sides", o_.evaluation.cone_sides}, {"edge_resolution_m", o_.edge_resolution_m},
+                    {"solution_resolution_m", o_.solution_resolution_m},
                     {"extend_step", o_.extend_step}, {"sphere_radius", o_.sphere_radius},
                     {"sphere_faces", sphere_.faceCount()}, {"approach_max_translation", o_.approach.max_translation},
                     {"approach_max_rotation", o_.approach.max_rotation}, {"closing_step", o_.closing.step},
@@ -264,7 +278,7 @@ struct GraspRrt::Impl {
   Tree tree_;
   ApproachSphere sphere_;
   GraspEvaluator evaluator_;
-  std::unique_ptr<MotionValidator> validator_;
+  std::unique_ptr<MotionValidator> validator_, solution_validator_;
   Eigen::VectorXd q0_, lower_, upper_;
   Clock::time_point t0_ = Clock::now();
   long iterations_ = 0;

@@ -42,6 +42,10 @@ struct GraspRrtOptions {
   long max_iterations = 0;           ///< 0: unlimited
   double anytime_s = 0.0;            ///< > 0: keep searching this long and return the best grasp
   double edge_resolution_m = 0.01;   ///< no robot point moves more than this between edge checks (validate: 2 mm)
+  /// The solution's edges are checked again at this finer resolution (validate's): a grasp whose
+  /// tree path fails is not accepted, and pruning keeps only shortcuts that pass it. Near the
+  /// object a hand passes millimetres from it, closer than the search resolution can tell.
+  double solution_resolution_m = 0.002;
   double extend_step = 0.1;          ///< rad: spacing of intermediate tree nodes on an extension
   double max_extend = 1.0;           ///< rad: longest extension toward one sample
   double sphere_radius = 0.6;        ///< m: nodes whose GCP lies within this of the object join the ApproachSphere

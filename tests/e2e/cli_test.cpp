@@ -212,6 +212,22 @@ TEST(Cli, RunWritesPlanVerdictFramesAndSummary) {
   EXPECT_GT(std::filesystem::file_size(dir / "summary.png"), 1000u);
 }
 
+/// The second robot through the same commands: nothing in them is ARMAR-III's.
+TEST(Cli, PandaLikeArmPlansValidatesAndRenders) {
+  const auto dir = scratch();
+  const std::string scene = q(src("scenes/panda_table_mug.yaml"));
+  const std::string plan = q((dir / "plan.json").string());
+  const CliRun p = graspsim("plan " + scene + " --seed 2 --iterations 3000 --timeout 0 --out " + plan);
+  ASSERT_EQ(p.code, 0) << p.out << p.err;
+  const auto j = nlohmann::json::parse(slurp(dir / "plan.json"));
+  EXPECT_TRUE(j["grasp"]["force_closure"].get<bool>());
+  EXPECT_EQ(j["arms"][0]["joint_names"].size(), 7u);
+  const CliRun v = graspsim("validate " + scene + " " + plan);
+  EXPECT_EQ(v.code, 0) << v.out;
+  const CliRun r = graspsim("render " + scene + " --plan " + plan + " --overlay path,cones --out " + q((dir / "grasp.png").string()));
+  EXPECT_EQ(r.code, 0) << r.err;
+}
+
 TEST(Cli, BadInputGivesOneLineAndExitCode2) {
   const auto dir = scratch();
   const std::string scene = q(src("scenes/kitchen_drawer_cup.yaml"));

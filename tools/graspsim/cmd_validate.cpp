@@ -11,6 +11,7 @@
 #include "collision/collision_world.h"
 #include "commands.h"
 #include "core/error.h"
+#include "grasp/hand_closing.h"
 #include "motion/motion_validator.h"
 #include "plan/plan.h"
 #include "plan_checks.h"
@@ -41,8 +42,10 @@ std::vector<std::string> planProblems(const std::shared_ptr<const Scene>& scene_
     // The arm's start must be the scene's start.
     if (!arm.pruned_path.empty() && (arm.pruned_path.front() - matched.group.gather(scene.q_start)).cwiseAbs().maxCoeff() > 1e-9)
       problems.push_back(arm.hand + " arm: the pruned path does not start at the scene's start configuration");
-    // Waypoints and edges with the hand in its planned open state (the start's finger values).
-    world.setConfiguration(scene.q_start);
+    // Waypoints and edges with the hand open as planned: the start with its preshape.
+    Eigen::VectorXd q_open = scene.q_start;
+    applyPreshape(*matched.hand, plannedPreshape(*matched.hand, arm), q_open);
+    world.setConfiguration(q_open);
     MotionValidator validator(world, matched.group, resolution);
     for (std::size_t i = 0; i < arm.pruned_path.size(); ++i) {
       const CollisionReport r = world.check(validator.fullConfiguration(arm.pruned_path[i]));

@@ -23,11 +23,7 @@ std::vector<std::string> simultaneousMotionProblems(const std::shared_ptr<const 
   for (std::size_t k = 0; k < plan.arms.size(); ++k) {
     const PlanArm& arm = plan.arms[k];
     if (arm.pruned_path.empty()) return problems;  // nothing to move (a timeout plan)
-    const HandSpec& hand = *matched[k].hand;
-    int preshape = 0;
-    for (std::size_t i = 0; i < hand.preshapes.size(); ++i)
-      if (hand.preshapes[i].name == arm.grasp.preshape) preshape = static_cast<int>(i);
-    applyPreshape(hand, preshape, q_open);
+    applyPreshape(*matched[k].hand, plannedPreshape(*matched[k].hand, arm), q_open);
     arms.push_back({&matched[k].group, arm.pruned_path});
   }
   for (std::size_t a = 0; a < arms.size(); ++a)

@@ -18,6 +18,14 @@ struct MatchedArm {
   std::vector<std::pair<int, double>> finger_values;  ///< (q index, value)
 };
 
+/// The preshape an arm's hand was planned in: the one its grasp names, else the hand's first
+/// (the planner's default).
+inline int plannedPreshape(const HandSpec& hand, const PlanArm& arm) {
+  for (std::size_t i = 0; i < hand.preshapes.size(); ++i)
+    if (hand.preshapes[i].name == arm.grasp.preshape) return static_cast<int>(i);
+  return 0;
+}
+
 inline MatchedArm matchArm(const Scene& scene, const PlanArm& arm, const std::string& plan_file) {
   MatchedArm m;
   const RobotModel& model = scene.robot->model;
