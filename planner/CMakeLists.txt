@@ -20,6 +20,13 @@ add_library(graspsim_planner SHARED
   motion/motion_validator.cpp
   motion/path_pruning.cpp
   planners/grasp_rrt.cpp
+  motion/ik.cpp
+  motion/rrt_connect.cpp
+  motion/reachability.cpp
+  grasp/grasp_planner.cpp
+  planners/baseline_common.cpp
+  planners/stepwise_rrt.cpp
+  planners/ik_rrt.cpp
 )
 add_library(graspsim::planner ALIAS graspsim_planner)
 set_target_properties(graspsim_planner PROPERTIES EXPORT_NAME planner OUTPUT_NAME graspsim_planner

@@ -22,6 +22,7 @@ graspsim_add_gtest(unit_tests unit
   unit/grasp_test.cpp
   unit/grasp_rrt_test.cpp
   unit/wrench_space_test.cpp
+  unit/baselines_test.cpp
 )
 # Off-screen rendering (OSMesa) and physics validation (Bullet dynamics) run alone with
 # ctest -L render / -L physics.

@@ -431,6 +431,7 @@ CollisionWorld::~CollisionWorld() = default;
 
 void CollisionWorld::updatePoses() {
   updateKinematics(model(), scene_->X_WR, state_);
+  for (int l : floating_links_) state_.X_WL[l] = floating_X_ * state_.X_WL[l];
   for (int l : impl_->geometric_links) {
     auto& lg = impl_->links[l];
     bool first = true;
@@ -451,6 +452,19 @@ void CollisionWorld::updatePoses() {
 void CollisionWorld::setConfiguration(const Eigen::VectorXd& q_full) {
   if (q_full.size() != model().nq()) throw Error("configuration", "expected " + std::to_string(model().nq()) + " values");
   state_.q = q_full;
+  updatePoses();
+}
+
+void CollisionWorld::setFloatingLinks(const std::vector<int>& links, const Eigen::Isometry3d& X_delta) {
+  for (int l : links)
+    if (l < 0 || l >= static_cast<int>(model().links.size())) throw Error("floating links", "no link " + std::to_string(l));
+  floating_links_ = links;
+  floating_X_ = X_delta;
+  updatePoses();
+}
+
+void CollisionWorld::clearFloatingLinks() {
+  floating_links_.clear();
   updatePoses();
 }
 

@@ -82,6 +82,12 @@ class CollisionWorld {
   /// Link poses at the current configuration.
   const RobotState& state() const { return state_; }
 
+  /// Free-floating links: after forward kinematics, `links` are moved rigidly by X_delta (world
+  /// frame), e.g. a hand detached from its arm for grasp planning. Every later query (and
+  /// state()) sees them there until clearFloatingLinks(). Only the listed links move.
+  void setFloatingLinks(const std::vector<int>& links, const Eigen::Isometry3d& X_delta);
+  void clearFloatingLinks();
+
   /// Checks a full configuration (it becomes the current one): finite values, joint limits,
   /// robot vs environment, robot vs object, self-collision except the allowed pairs.
   CollisionReport check(const Eigen::VectorXd& q_full, const CheckFilter& filter = {});
@@ -126,6 +132,8 @@ class CollisionWorld {
   CollisionOptions options_;
   RobotState state_;
   long check_count_ = 0;
+  std::vector<int> floating_links_;
+  Eigen::Isometry3d floating_X_ = Eigen::Isometry3d::Identity();
   std::unique_ptr<Impl> impl_;
   void updatePoses();
   /// Limits, then the listed link tests (nullptr: skip that kind), first collision wins.

@@ -1,0 +1,93 @@
+#pragma once
+// What the classical baselines (stepwise "RRT" and IK-RRT) share: their options, the set-up
+// (hand, group, collision world, validator and grasp evaluator built the way Grasp-RRT builds
+// them), turning a planned grasp into a goal configuration (reachability filter, IK, then the
+// hand closed and scored on the robot there), and the Plan they return.
+
+#include <chrono>
+#include <cstdint>
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "collision/collision_world.h"
+#include "grasp/grasp_evaluation.h"
+#include "grasp/grasp_planner.h"
+#include "grasp/hand_closing.h"
+#include "motion/ik.h"
+#include "motion/motion_validator.h"
+#include "motion/path_pruning.h"
+#include "motion/reachability.h"
+#include "motion/rrt_connect.h"
+#include "plan/plan.h"
+#include "scene/scene.h"
+
+namespace graspsim {
+
+struct BaselineOptions {
+  std::string hand;      ///< "" = the scene task's (first) hand
+  std::string group;     ///< "" = the scene's group for that hand
+  std::string preshape;  ///< "" = the hand's default preshape
+  double timeout_s = 10.0;  ///< wall clock for the whole query, grasp planning included; <= 0: none
+  long max_iterations = 0;  ///< RRT iterations; 0: unlimited
+  double edge_resolution_m = 0.01;  ///< as Grasp-RRT
+  /// Grasps planned per query (no grasp data exists beforehand), unless `grasps` is given.
+  GraspPlannerOptions grasp_planner;
+  std::shared_ptr<const GraspSet> grasps;                ///< offline grasp set: skips grasp planning
+  std::shared_ptr<const ReachabilityMap> reachability;  ///< filter before IK (none: every grasp is tried)
+  IkOptions ik;
+  RrtConnectOptions rrt;  ///< extension steps (its budget fields are set from the above)
+  double ik_probability = 0.1;  ///< IK-RRT: chance per iteration of sampling the goal region
+  HandClosingOptions closing;
+  GraspEvaluationOptions evaluation;
+  PruningOptions pruning;
+};
+
+/// A goal derived from a planned grasp.
+struct GraspGoal {
+  int grasp = -1;               ///< index in the grasp set
+  Eigen::VectorXd q;            ///< group configuration, hand in the preshape
+  HandClosingResult closing;    ///< the hand closed on the robot there
+  GraspScore score;
+};
+
+class BaselineContext {
+ public:
+  using Clock = std::chrono::steady_clock;
+  BaselineContext(std::shared_ptr<const Scene> scene, const BaselineOptions& options, std::uint64_t seed);
+
+  /// The grasp set: the given one, or planned now (timed as grasp planning).
+  void obtainGrasps();
+  /// Indices of grasps that pass the reachability filter (all without a map).
+  std::vector<int> reachableGrasps() const;
+  /// IK for grasp i from q_seed, then closes and scores the hand on the robot; nullopt-like
+  /// result (grasp -1) when IK fails or the grasp is not accepted there.
+  GraspGoal goalFor(int grasp, const Eigen::VectorXd& q_seed, const IkOptions& ik);
+  /// Seconds left of the query's time-out (infinity without one).
+  double remaining() const;
+  bool outOfTime() const { return remaining() <= 0.0; }
+  static double seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
+
+  /// The Plan: success with the goal and path, or timeout.
+  Plan buildPlan(const std::string& planner, const GraspGoal* goal, const std::vector<Eigen::VectorXd>& path);
+
+  std::shared_ptr<const Scene> scene;
+  BaselineOptions o;
+  const HandSpec& hand;
+  JointGroup group;
+  int preshape = 0;
+  CollisionWorld world;
+  std::uint64_t seed;
+  std::mt19937_64 rng;
+  GraspEvaluator evaluator;
+  std::unique_ptr<MotionValidator> validator;
+  Eigen::VectorXd q_start;  ///< group values
+  std::shared_ptr<const GraspSet> grasps;
+  Clock::time_point t0;
+  PlanStats stats;
+  double grasp_planning_s = 0, ik_s = 0, motion_s = 0;
+  long ik_calls = 0, ik_solved = 0, goals_rejected = 0;
+};
+
+}  // namespace graspsim
