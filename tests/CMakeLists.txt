@@ -34,7 +34,7 @@ graspsim_add_gtest(physics_tests physics
   physics/lift_test.cpp
 )
 
-add_executable(e2e_tests e2e/cli_test.cpp)
+add_executable(e2e_tests e2e/cli_test.cpp e2e/baselines_cli_test.cpp)
 target_link_libraries(e2e_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(e2e_tests PRIVATE GRASPSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GRASPSIM_EXE="$<TARGET_FILE:graspsim>")
 add_dependencies(e2e_tests graspsim)

@@ -12,6 +12,11 @@ add_executable(graspsim
   graspsim/cmd_quality.cpp
   graspsim/cmd_simulate.cpp
   graspsim/cmd_run.cpp
+  graspsim/cmd_grasps.cpp
+  graspsim/cmd_reachability.cpp
+  graspsim/baseline_cli.cpp
+  graspsim/bench_table2.cpp
+  graspsim/ompl_log.cpp
 )
 target_compile_definitions(graspsim PRIVATE GRASPSIM_VERSION="${PROJECT_VERSION}")
 target_link_libraries(graspsim PRIVATE graspsim::planner graspsim::sim CLI11::CLI11 nlohmann_json::nlohmann_json)

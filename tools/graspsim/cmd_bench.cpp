@@ -4,6 +4,8 @@
 // Table I (total, RRT, approach and scoring times; approach trajectories; grasp scores) with
 // the success rate and medians over the solved runs. One JSON object per run goes to --out
 // (or nowhere); a progress line goes to stderr when it is a terminal.
+// graspsim bench --suite table2 [--runs N] [--seed S0] [--timeout S] [--out runs.jsonl] [--ompl-log F]
+// runs the paper's comparative study instead (bench_table2.cpp).
 
 #include <unistd.h>
 
@@ -15,6 +17,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
+#include "bench_table2.h"
 #include "commands.h"
 #include "core/error.h"
 #include "planners/grasp_rrt.h"
@@ -24,7 +27,9 @@ namespace graspsim::cli {
 namespace {
 
 struct BenchOptions {
-  std::string scene, out, hand;
+  std::string scene, out, hand, suite, ompl_log;
+  long reachability_samples = 1000000;
+  bool timeout_given = false;
   int runs = 50;
   unsigned long long seed = 1;
   double timeout = 10.0, min_quality = 0.0;
@@ -46,6 +51,14 @@ std::string resolveScene(const std::string& s) {
 }
 
 int runBench(const BenchOptions& o) {
+  if (!o.suite.empty()) {
+    if (o.suite != "table2") throw Error("--suite", "unknown suite '" + o.suite + "' (available: table2)");
+    if (!o.scene.empty()) throw Error("--scene", "the table2 suite sets its own scenes");
+    // The baselines plan 200 grasps per query on compare_obstacle (the paper: 9.6 s): 30 s unless told.
+    return runTable2Suite({o.runs, o.seed, o.timeout_given ? o.timeout : 30.0, o.out, o.ompl_log, o.reachability_samples});
+  }
+  if (o.scene.empty()) throw Error("--scene", "give a scene (or --suite table2)");
+  if (!o.ompl_log.empty()) throw Error("--ompl-log", "only with --suite table2");
   if (o.runs < 1) throw Error("--runs", "must be at least 1");
   if (!(o.timeout > 0.0)) throw Error("--timeout", "must be positive");
   if (!(o.min_quality >= 0.0)) throw Error("--min-quality", "must be >= 0");
@@ -115,14 +128,21 @@ int runBench(const BenchOptions& o) {
 void addBenchCommand(CLI::App& root, int& exit_code) {
   auto o = std::make_shared<BenchOptions>();
   CLI::App* sub = root.add_subcommand("bench", "Repeated Grasp-RRT runs with a table in the layout of the paper's Table I");
-  sub->add_option("--scene", o->scene, "Scene name (scenes/NAME.yaml) or file")->required();
+  sub->add_option("--scene", o->scene, "Scene name (scenes/NAME.yaml) or file");
+  sub->add_option("--suite", o->suite, "table2: RRT, IK-RRT and Grasp-RRT on compare_free / compare_obstacle (Table II)");
+  sub->add_option("--ompl-log", o->ompl_log, "table2: also write the runs in the OMPL benchmark log format");
+  sub->add_option("--reachability-samples", o->reachability_samples, "table2: samples of the reachability map")
+      ->capture_default_str();
   sub->add_option("--runs", o->runs, "Number of runs (seeds seed, seed+1, ...)")->capture_default_str();
   sub->add_option("--seed", o->seed, "First seed")->capture_default_str();
-  sub->add_option("--timeout", o->timeout, "Time-out per run (s)")->capture_default_str();
+  CLI::Option* timeout = sub->add_option("--timeout", o->timeout, "Time-out per run (s; table2: 30 unless given)")->capture_default_str();
   sub->add_option("--min-quality", o->min_quality, "Minimum grasp quality (0: any force-closure grasp)")->capture_default_str();
   sub->add_option("--hand", o->hand, "Hand (default: the scene task's)");
   sub->add_option("--out", o->out, "Write one JSON object per run to this file");
-  sub->callback([o, &exit_code] { exit_code = runBench(*o); });
+  sub->callback([o, timeout, &exit_code] {
+    o->timeout_given = timeout->count() > 0;
+    exit_code = runBench(*o);
+  });
 }
 
 }  // namespace graspsim::cli

@@ -1,13 +1,14 @@
 // graspsim plan SCENE [--hand H] [--seed N] [--timeout S] [--iterations N] [--min-quality Q]
 //                [--anytime S] [--save-search] --out plan.json
-// Plans a reach-and-grasp motion with Grasp-RRT. Exit 0 success, 1 no solution within the
-// budget (the plan is still written, with status "timeout"), 2 bad input.
+// Plans a reach-and-grasp motion with Grasp-RRT (or a classical baseline: --planner rrt|ik-rrt).
+// Exit 0 success, 1 no solution within the budget (the plan is still written, with status "timeout"), 2 bad input.
 
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
 #include <memory>
 
+#include "baseline_cli.h"
 #include "commands.h"
 #include "core/error.h"
 #include "planners/grasp_rrt.h"
@@ -20,6 +21,7 @@ struct PlanOptions {
   std::string scene, out, planner = "grasp-rrt";
   unsigned long long seed = 1;
   GraspRrtOptions rrt;
+  BaselineArgs baseline;
   bool quiet = false;
 };
 
@@ -36,7 +38,9 @@ void validate(const PlanOptions& o) {
   if (o.rrt.grasp_probability <= 0.0 || o.rrt.grasp_probability > 1.0) throw Error("--grasp-probability", "must lie in (0, 1]");
   if (o.rrt.evaluation.min_contacts < 2) throw Error("--min-contacts", "must be at least 2");
   positive(o.rrt.edge_resolution_m, "--edge-resolution");
-  if (o.planner != "grasp-rrt") throw Error("--planner", "unknown planner '" + o.planner + "' (available: grasp-rrt)");
+  if (o.planner != "grasp-rrt" && !isBaselinePlanner(o.planner))
+    throw Error("--planner", "unknown planner '" + o.planner + "' (available: grasp-rrt, rrt, ik-rrt)");
+  validateBaselineArgs(o.baseline);
 }
 
 int runPlan(const PlanOptions& o) {
@@ -48,7 +52,8 @@ int runPlan(const PlanOptions& o) {
     std::error_code ec;
     if (!std::filesystem::is_directory(dir, ec)) throw Error(o.out, "the directory " + dir.string() + " does not exist");
   }
-  const Plan plan = planGraspRrt(scene, o.rrt, o.seed);
+  const Plan plan = o.planner == "grasp-rrt" ? planGraspRrt(scene, o.rrt, o.seed)
+                                             : planBaseline(o.planner, scene, baselineOptions(o.rrt, o.baseline), o.seed);
   if (!o.out.empty()) savePlan(plan, o.out);
   if (!o.quiet) {
     const PlanStats& s = plan.stats;
@@ -59,6 +64,7 @@ int runPlan(const PlanOptions& o) {
       std::cerr << "; grasp: " << plan.grasp.contacts.size() << " contacts, quality " << std::setprecision(4)
                 << plan.grasp.quality << ", pruned path " << plan.arms[0].pruned_path.size() << " waypoints";
     std::cerr << (o.out.empty() ? "" : "; wrote " + o.out) << '\n';
+    if (isBaselinePlanner(o.planner)) std::cerr << baselineSummary(plan) << '\n';
   }
   return plan.success() ? 0 : 1;
 }
@@ -86,6 +92,7 @@ void addPlanCommand(CLI::App& root, int& exit_code) {
       ->capture_default_str();
   sub->add_option("--edge-resolution", o->rrt.edge_resolution_m, "Edge check spacing: metres of robot motion")
       ->capture_default_str();
+  addBaselinePlanOptions(sub, o->baseline);
   sub->add_flag("--save-search", o->rrt.record_search, "Record the tree and approach edges in the plan (for render)");
   sub->add_flag("--quiet", o->quiet, "No summary line on stderr");
   sub->callback([o, &exit_code] { exit_code = runPlan(*o); });

@@ -17,5 +17,7 @@ void addBenchCommand(CLI::App& root, int& exit_code);
 void addQualityCommand(CLI::App& root, int& exit_code);
 void addSimulateCommand(CLI::App& root, int& exit_code);
 void addRunCommand(CLI::App& root, int& exit_code);
+void addGraspsCommand(CLI::App& root, int& exit_code);
+void addReachabilityCommand(CLI::App& root, int& exit_code);
 
 }  // namespace graspsim::cli

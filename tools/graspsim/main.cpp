@@ -23,6 +23,8 @@ int main(int argc, char** argv) {
   graspsim::cli::addQualityCommand(app, exit_code);
   graspsim::cli::addSimulateCommand(app, exit_code);
   graspsim::cli::addRunCommand(app, exit_code);
+  graspsim::cli::addGraspsCommand(app, exit_code);
+  graspsim::cli::addReachabilityCommand(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -1,0 +1,115 @@
+// End-to-end: the baseline subcommands (grasps, reachability, plan --planner rrt|ik-rrt,
+// bench --suite checks) on the repository's scenes. Bad input: exit 2, one line naming the
+// file or option.
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+
+namespace {
+
+struct CliResult {
+  int code = -1;
+  std::string out, err;
+  int errLines() const { return static_cast<int>(std::count(err.begin(), err.end(), '\n')); }
+};
+
+std::string src(const std::string& rel) { return "'" + std::string(GRASPSIM_SOURCE_DIR) + "/" + rel + "'"; }
+
+std::string slurp(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+std::filesystem::path scratch() {
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  auto dir = std::filesystem::temp_directory_path() / "graspsim_e2e_baselines" / (std::string(info->test_suite_name()) + "." + info->name());
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+CliResult graspsim(const std::filesystem::path& dir, const std::string& args) {
+  static int counter = 0;
+  const auto out = dir / ("out" + std::to_string(++counter)), err = dir / ("err" + std::to_string(counter));
+  const std::string cmd = std::string(GRASPSIM_EXE) + " " + args + " >'" + out.string() + "' 2>'" + err.string() + "'";
+  const int status = std::system(cmd.c_str());
+  CliResult r;
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = slurp(out);
+  r.err = slurp(err);
+  return r;
+}
+
+TEST(BaselinesCli, GraspSetThenBothBaselinesGiveValidPlans) {
+  const auto dir = scratch();
+  const std::string grasps = (dir / "grasps.json").string();
+  const CliResult g = graspsim(dir, "grasps " + src("scenes/compare_free.yaml") + " --count 3 --trials 3000 --out '" + grasps + "'");
+  ASSERT_EQ(g.code, 0) << g.err;
+  EXPECT_EQ(g.errLines(), 1) << g.err;
+  const auto j = nlohmann::json::parse(slurp(grasps));
+  ASSERT_EQ(j["grasps"].size(), 3u);
+  EXPECT_GT(j["grasps"][0]["quality"].get<double>(), 0.0);
+  for (const char* planner : {"rrt", "ik-rrt"}) {
+    const std::string plan = (dir / (std::string(planner) + ".json")).string();
+    const CliResult p = graspsim(dir, "plan " + src("scenes/compare_free.yaml") + " --planner " + planner + " --grasps '" + grasps +
+                                    "' --timeout 0 --iterations 3000 --seed 3 --out '" + plan + "'");
+    ASSERT_EQ(p.code, 0) << planner << ": " << p.err;
+    EXPECT_EQ(nlohmann::json::parse(slurp(plan))["planner"], planner);
+    const CliResult v = graspsim(dir, "validate " + src("scenes/compare_free.yaml") + " '" + plan + "'");
+    EXPECT_EQ(v.code, 0) << planner << ": " << v.out << v.err;
+  }
+}
+
+TEST(BaselinesCli, ReachabilityMapIsWrittenAndRead) {
+  const auto dir = scratch();
+  const std::string map = (dir / "map.bin").string();
+  const CliResult r = graspsim(dir, "reachability " + src("scenes/compare_free.yaml") + " --samples 20000 --out '" + map + "'");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_GT(std::filesystem::file_size(map), 1000u);
+  // A map for another group is refused by the planner.
+  const std::string other = (dir / "other.bin").string();
+  ASSERT_EQ(graspsim(dir, "reachability " + src("scenes/compare_free.yaml") + " --group right_arm --samples 1000 --out '" + other + "'").code, 0);
+  const CliResult p = graspsim(dir, "plan " + src("scenes/compare_free.yaml") + " --planner rrt --reachability '" + other + "'");
+  EXPECT_EQ(p.code, 2);
+  EXPECT_EQ(p.errLines(), 1) << p.err;
+  EXPECT_NE(p.err.find("--reachability"), std::string::npos) << p.err;
+}
+
+TEST(BaselinesCli, BadInputIsOneLineAndExitTwo) {
+  const auto dir = scratch();
+  const std::string bad = (dir / "bad.json").string();
+  std::ofstream(bad) << R"({"format": 1, "hand": "right", "grasps": [{"gcp_pose_object": {"xyz": [0, 0, 0]}}]})";
+  const std::string nomap = (dir / "missing.bin").string();
+  struct Case {
+    std::string args, names;
+  };
+  const Case cases[] = {
+      {"grasps " + src("scenes/compare_free.yaml") + " --count 0 --out '" + (dir / "g.json").string() + "'", "--count"},
+      {"reachability " + src("scenes/compare_free.yaml") + " --voxel -1 --out '" + (dir / "m.bin").string() + "'", "--voxel"},
+      {"plan " + src("scenes/compare_free.yaml") + " --planner rrt --grasps '" + bad + "'", "grasps[0].gcp_pose_object"},
+      {"plan " + src("scenes/compare_free.yaml") + " --planner ik-rrt --reachability '" + nomap + "'", "missing.bin"},
+      {"plan " + src("scenes/compare_free.yaml") + " --planner ik-rrt --ik-probability 0", "--ik-probability"},
+      {"plan " + src("scenes/compare_free.yaml") + " --planner nope", "--planner"},
+      {"bench --suite nope", "--suite"},
+      {"bench --suite table2 --scene compare_free", "--scene"},
+      {"bench --scene compare_free --ompl-log x.log", "--ompl-log"},
+  };
+  for (const auto& c : cases) {
+    const CliResult r = graspsim(dir, c.args);
+    EXPECT_EQ(r.code, 2) << c.args << "\n" << r.err;
+    EXPECT_EQ(r.errLines(), 1) << c.args << "\n" << r.err;
+    EXPECT_NE(r.err.find(c.names), std::string::npos) << c.args << "\n" << r.err;
+  }
+}
+
+}  // namespace

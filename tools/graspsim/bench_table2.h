@@ -1,0 +1,22 @@
+#pragma once
+// `graspsim bench --suite table2`: the paper's comparative study (Table II).
+
+#include <string>
+
+namespace graspsim::cli {
+
+struct Table2Options {
+  int runs = 50;
+  unsigned long long seed = 1;
+  double timeout = 30.0;          ///< s per query and planner (grasp planning included)
+  std::string out;                ///< JSON lines, one per run
+  std::string ompl_log;           ///< OMPL benchmark log (ompl_benchmark_statistics.py, Planner Arena)
+  long reachability_samples = 1000000;
+  std::string scenes_dir = "scenes";
+};
+
+/// Runs RRT, IK-RRT and Grasp-RRT on compare_free (50 grasps) and compare_obstacle (200 grasps)
+/// with the same seeds and prints the Table II layout. Returns the exit code.
+int runTable2Suite(const Table2Options& options);
+
+}  // namespace graspsim::cli
