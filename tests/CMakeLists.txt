@@ -47,6 +47,10 @@ if(GRASPSIM_BUILD_BENCH)
   add_test(NAME bench_render_smoke COMMAND bench_render --benchmark_min_time=0.001 --benchmark_repetitions=1)
   add_test(NAME bench_sim_smoke COMMAND bench_sim --benchmark_min_time=0.001 --benchmark_repetitions=1)
   set_tests_properties(bench_collision_smoke bench_wrench_space_smoke bench_render_smoke bench_sim_smoke PROPERTIES LABELS bench)
+  if(TARGET bench_ompl_anchor)
+    add_test(NAME bench_ompl_anchor_smoke COMMAND bench_ompl_anchor --runs 1 --timeout 5)
+    set_tests_properties(bench_ompl_anchor_smoke PROPERTIES LABELS bench)
+  endif()
 endif()
 
 # The committed robot model and scene meshes are what their generators write now.

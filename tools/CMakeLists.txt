@@ -35,4 +35,17 @@ if(GRASPSIM_BUILD_BENCH)
   add_executable(bench_sim bench/bench_sim.cpp)
   target_link_libraries(bench_sim PRIVATE graspsim::planner graspsim::sim benchmark::benchmark)
   target_compile_definitions(bench_sim PRIVATE GRASPSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  # OMPL (Debian libompl-dev) is optional: only this comparison program needs it.
+  find_package(ompl QUIET)
+  if(OMPL_FOUND)
+    # OMPL_LIBRARIES also names the boost serialization/filesystem development libraries, which
+    # Debian's libompl-dev does not pull in; libompl itself links them, so it alone is enough.
+    list(GET OMPL_LIBRARIES 0 GRASPSIM_OMPL_LIBRARY)
+    add_executable(bench_ompl_anchor bench/bench_ompl_anchor.cpp)
+    target_include_directories(bench_ompl_anchor SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
+    target_link_libraries(bench_ompl_anchor PRIVATE graspsim::planner CLI11::CLI11 ${GRASPSIM_OMPL_LIBRARY})
+    target_compile_definitions(bench_ompl_anchor PRIVATE GRASPSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  else()
+    message(STATUS "OMPL not found: bench_ompl_anchor (our RRT-Connect against OMPL's) is not built")
+  endif()
 endif()
