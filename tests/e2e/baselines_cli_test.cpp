@@ -50,6 +50,15 @@ CliResult graspsim(const std::filesystem::path& dir, const std::string& args) {
   return r;
 }
 
+TEST(BaselinesCli, Help) {
+  const auto dir = scratch();
+  for (const char* sub : {"grasps", "reachability"}) {
+    const CliResult r = graspsim(dir, std::string(sub) + " --help");
+    EXPECT_EQ(r.code, 0) << sub;
+    EXPECT_NE(r.out.find("Usage"), std::string::npos) << sub;
+  }
+}
+
 TEST(BaselinesCli, GraspSetThenBothBaselinesGiveValidPlans) {
   const auto dir = scratch();
   const std::string grasps = (dir / "grasps.json").string();
