@@ -41,7 +41,8 @@ std::filesystem::path scratch() {
 CliResult graspsim(const std::filesystem::path& dir, const std::string& args) {
   static int counter = 0;
   const auto out = dir / ("out" + std::to_string(++counter)), err = dir / ("err" + std::to_string(counter));
-  const std::string cmd = std::string(GRASPSIM_EXE) + " " + args + " >'" + out.string() + "' 2>'" + err.string() + "'";
+  // From the repository: the table2 suite reads scenes/.
+  const std::string cmd = "cd '" + std::string(GRASPSIM_SOURCE_DIR) + "' && " + std::string(GRASPSIM_EXE) + " " + args + " >'" + out.string() + "' 2>'" + err.string() + "'";
   const int status = std::system(cmd.c_str());
   CliResult r;
   r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -92,6 +93,38 @@ TEST(BaselinesCli, ReachabilityMapIsWrittenAndRead) {
   EXPECT_EQ(p.code, 2);
   EXPECT_EQ(p.errLines(), 1) << p.err;
   EXPECT_NE(p.err.find("--reachability"), std::string::npos) << p.err;
+}
+
+TEST(BaselinesCli, Table2SuiteWritesTheTableJsonLinesAndTheOmplLog) {
+  // A 1 s budget: the runs may time out; this checks the layout and the files, not the speed.
+  const auto dir = scratch();
+  const std::string jsonl = (dir / "runs.jsonl").string(), log = (dir / "runs.log").string();
+  const CliResult r = graspsim(dir, "bench --suite table2 --runs 1 --timeout 1 --reachability-samples 20000 --out '" + jsonl +
+                                        "' --ompl-log '" + log + "'");
+  ASSERT_EQ(r.code, 0) << r.err;
+  for (const char* text : {"| Total | Grasp Planning | IK-Solving | Motion Planning |", "reachability map (built once",
+                           "No Obstacle, 50 grasps", "With Obstacle, 200 grasps", "| RRT |", "| IK-RRT |", "| Grasp-RRT |"})
+    EXPECT_NE(r.out.find(text), std::string::npos) << text << "\n" << r.out;
+  std::ifstream in(jsonl);
+  std::string line;
+  int lines = 0;
+  while (std::getline(in, line)) {
+    ++lines;
+    const auto j = nlohmann::json::parse(line);
+    for (const char* key : {"scene", "planner", "seed", "status", "total_time_s", "grasp_planning_time_s", "ik_time_s",
+                            "motion_planning_time_s"})
+      EXPECT_TRUE(j.contains(key)) << key;
+  }
+  EXPECT_EQ(lines, 6);  // 2 scenes x 3 planners
+  // The OMPL log: preamble, then per planner its properties, one run and a closing ".".
+  const std::string text = slurp(log);
+  EXPECT_EQ(text.rfind("graspsim version ", 0), 0u);
+  for (const char* part : {"\nExperiment graspsim_table2\n", " seconds per run\n", " runs per planner\n", "\n6 planners\n",
+                           "\nrrt@compare_free\n0 common properties\n", "\ntime REAL\nsolved BOOLEAN\n", "\n1 runs\n"})
+    EXPECT_NE(text.find(part), std::string::npos) << part;
+  int closers = 0;
+  for (std::size_t p = text.find("\n.\n"); p != std::string::npos; p = text.find("\n.\n", p + 1)) ++closers;
+  EXPECT_EQ(closers, 6);
 }
 
 TEST(BaselinesCli, BadInputIsOneLineAndExitTwo) {

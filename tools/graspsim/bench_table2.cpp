@@ -64,7 +64,7 @@ int runTable2Suite(const Table2Options& o) {
     if (!jsonl) throw Error(o.out, "cannot open for writing");
   }
   std::unique_ptr<OmplLogWriter> ompl;
-  if (!o.ompl_log.empty()) ompl = std::make_unique<OmplLogWriter>(o.ompl_log, "graspsim table2", o.timeout, o.runs);
+  if (!o.ompl_log.empty()) ompl = std::make_unique<OmplLogWriter>(o.ompl_log, "graspsim_table2", o.timeout, o.runs);
   const bool tty = isatty(STDERR_FILENO);
   const auto t_suite = std::chrono::steady_clock::now();
 
