@@ -117,7 +117,8 @@ GraspSet planGrasps(std::shared_ptr<const Scene> scene, const GraspPlannerOption
     // Orientation: approach axis against the normal, a random roll about it.
     const Eigen::Vector3d a_W = -n_W;
     Eigen::Isometry3d X_WG = Eigen::Isometry3d::Identity();
-    X_WG.linear() = rotationAbout(a_W, roll_dist(rng)) * Eigen::Quaterniond::FromTwoVectors(hand.approach_G, a_W).toRotationMatrix();
+    X_WG.linear() = rotationAbout(a_W, roll_dist(rng)) *
+                    Eigen::Quaterniond::FromTwoVectors(hand.approach_G, a_W).toRotationMatrix();
     auto at = [&](double s) {
       X_WG.translation() = p_W + n_W * s;
       return X_WG;
@@ -166,9 +167,9 @@ std::string graspSetToJson(const GraspSet& set) {
                       {"epsilon", g.epsilon},
                       {"quality", g.quality}});
   }
-  const json j{{"format", 1},         {"scene", set.scene},     {"object", set.object},
-               {"hand", set.hand},    {"preshape", set.preshape}, {"min_quality", set.min_quality},
-               {"trials", set.trials}, {"time_s", set.time_s},   {"grasps", grasps}};
+  const json j{{"format", 1},          {"scene", set.scene},       {"object", set.object},
+               {"hand", set.hand},     {"preshape", set.preshape}, {"min_quality", set.min_quality},
+               {"trials", set.trials}, {"time_s", set.time_s},     {"grasps", grasps}};
   return j.dump(2) + "\n";
 }
 
@@ -198,7 +199,8 @@ GraspSet graspSetFromJson(const std::string& text, const std::string& where) {
       const std::string at = where + ": grasps[" + std::to_string(i) + "]";
       if (!g.contains("gcp_pose_object")) throw Error(at + ".gcp_pose_object", "missing");
       const json& pose = g.at("gcp_pose_object");
-      if (!pose.contains("xyz") || !pose.contains("quat_wxyz")) throw Error(at + ".gcp_pose_object", "needs xyz and quat_wxyz");
+      if (!pose.contains("xyz") || !pose.contains("quat_wxyz"))
+        throw Error(at + ".gcp_pose_object", "needs xyz and quat_wxyz");
       PlannedGrasp pg;
       pg.X_OG.translation() = vec3(pose.at("xyz"), at + ".gcp_pose_object.xyz");
       const json& qj = pose.at("quat_wxyz");

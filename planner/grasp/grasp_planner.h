@@ -23,15 +23,15 @@
 namespace graspsim {
 
 struct GraspPlannerOptions {
-  std::string hand;                 ///< "" = the scene task's (first) hand
-  std::string preshape;             ///< "" = the hand's default preshape
-  int count = 50;                   ///< grasps wanted
-  long max_trials = 0;              ///< approach trials; 0: 200 * count
-  double timeout_s = 0.0;           ///< wall clock; <= 0: none
-  double standoff = 0.25;           ///< m: GCP distance from the surface point where the approach starts
-  double approach_step = 0.005;     ///< m: forward step of the hand
-  int refine_iterations = 4;        ///< bisection steps at contact (5 mm / 16 = 0.3 mm)
-  double overshoot = 0.05;          ///< m: how far past the surface point the GCP may go before giving up
+  std::string hand;              ///< "" = the scene task's (first) hand
+  std::string preshape;          ///< "" = the hand's default preshape
+  int count = 50;                ///< grasps wanted
+  long max_trials = 0;           ///< approach trials; 0: 200 * count
+  double timeout_s = 0.0;        ///< wall clock; <= 0: none
+  double standoff = 0.25;        ///< m: GCP distance from the surface point where the approach starts
+  double approach_step = 0.005;  ///< m: forward step of the hand
+  int refine_iterations = 4;     ///< bisection steps at contact (5 mm / 16 = 0.3 mm)
+  double overshoot = 0.05;       ///< m: how far past the surface point the GCP may go before giving up
   HandClosingOptions closing;
   GraspEvaluationOptions evaluation;
 };
@@ -48,8 +48,8 @@ struct GraspSet {
   std::string scene, object, hand, preshape;
   double min_quality = 0.0;
   std::vector<PlannedGrasp> grasps;
-  long trials = 0;          ///< approach trials made
-  double time_s = 0.0;      ///< wall clock spent planning
+  long trials = 0;      ///< approach trials made
+  double time_s = 0.0;  ///< wall clock spent planning
 };
 
 /// Plans up to options.count grasps. Deterministic for a given seed when the trial budget (not

@@ -9,9 +9,12 @@ namespace graspsim {
 
 const char* toString(IkStatus s) {
   switch (s) {
-    case IkStatus::Solved: return "solved";
-    case IkStatus::NotReached: return "not_reached";
-    case IkStatus::InCollision: return "in_collision";
+    case IkStatus::Solved:
+      return "solved";
+    case IkStatus::NotReached:
+      return "not_reached";
+    case IkStatus::InCollision:
+      return "in_collision";
   }
   return "?";
 }
@@ -60,7 +63,8 @@ IkResult solveIk(MotionValidator& validator, int frame, const Eigen::Isometry3d&
       Eigen::Matrix<double, 6, 1> e;
       e << dp, dr;
       const Eigen::MatrixXd J = frameJacobian(model, state, group, frame);
-      const Eigen::Matrix<double, 6, 6> A = J * J.transpose() + o.damping * o.damping * Eigen::Matrix<double, 6, 6>::Identity();
+      const Eigen::Matrix<double, 6, 6> A =
+          J * J.transpose() + o.damping * o.damping * Eigen::Matrix<double, 6, 6>::Identity();
       Eigen::VectorXd dq = J.transpose() * A.ldlt().solve(e);
       const double largest = dq.cwiseAbs().maxCoeff();
       if (largest > o.max_step) dq *= o.max_step / largest;

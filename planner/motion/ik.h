@@ -18,13 +18,13 @@
 namespace graspsim {
 
 struct IkOptions {
-  int max_attempts = 20;              ///< restarts (the first from the seed)
-  int max_iterations = 100;           ///< DLS steps per attempt
-  double damping = 0.02;              ///< λ (m, rad)
-  double max_step = 0.2;              ///< rad: largest joint change per step
-  double position_tolerance = 2e-4;   ///< m
-  double rotation_tolerance = 2e-3;   ///< rad
-  bool check_collision = true;        ///< reject converged configurations that collide
+  int max_attempts = 20;             ///< restarts (the first from the seed)
+  int max_iterations = 100;          ///< DLS steps per attempt
+  double damping = 0.02;             ///< λ (m, rad)
+  double max_step = 0.2;             ///< rad: largest joint change per step
+  double position_tolerance = 2e-4;  ///< m
+  double rotation_tolerance = 2e-3;  ///< rad
+  bool check_collision = true;       ///< reject converged configurations that collide
 };
 
 enum class IkStatus { Solved, NotReached, InCollision };
@@ -32,10 +32,10 @@ const char* toString(IkStatus s);
 
 struct IkResult {
   IkStatus status = IkStatus::NotReached;
-  Eigen::VectorXd q;        ///< group configuration (valid only when Solved)
-  int attempts = 0;         ///< restarts used
-  int iterations = 0;       ///< DLS steps over all attempts
-  int collisions = 0;       ///< converged attempts rejected as colliding
+  Eigen::VectorXd q;                                            ///< group configuration (valid only when Solved)
+  int attempts = 0;                                             ///< restarts used
+  int iterations = 0;                                           ///< DLS steps over all attempts
+  int collisions = 0;                                           ///< converged attempts rejected as colliding
   double position_error = INFINITY, rotation_error = INFINITY;  ///< of the best attempt (m, rad)
   bool solved() const { return status == IkStatus::Solved; }
 };

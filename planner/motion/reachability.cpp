@@ -1,8 +1,8 @@
 #include "motion/reachability.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <algorithm>
 #include <cstring>
 #include <fstream>
 
@@ -93,12 +93,14 @@ long ReachabilityMap::filledBins() const {
   return n;
 }
 
-ReachabilityMap ReachabilityMap::build(const Robot& robot, const JointGroup& group, int frame, const Eigen::Vector3d& approach_F,
-                                       const Eigen::VectorXd& q_full, const ReachabilityOptions& o, std::uint64_t seed) {
+ReachabilityMap ReachabilityMap::build(const Robot& robot, const JointGroup& group, int frame,
+                                       const Eigen::Vector3d& approach_F, const Eigen::VectorXd& q_full,
+                                       const ReachabilityOptions& o, std::uint64_t seed) {
   const auto t0 = std::chrono::steady_clock::now();
   if (o.samples < 1) throw Error("--samples", "must be at least 1");
   if (!(o.voxel_size > 0.0)) throw Error("--voxel", "must be positive");
-  if (o.direction_subdivisions < 0 || o.direction_subdivisions > 3) throw Error("--direction-subdivisions", "must lie in 0..3");
+  if (o.direction_subdivisions < 0 || o.direction_subdivisions > 3)
+    throw Error("--direction-subdivisions", "must lie in 0..3");
   if (o.roll_bins < 1 || o.roll_bins > 64) throw Error("--roll-bins", "must lie in 1..64");
   const RobotModel& m = robot.model;
   ReachabilityMap map;
@@ -180,13 +182,15 @@ ReachabilityMap ReachabilityMap::load(const std::string& path) {
   map.roll_bins_ = get<std::int32_t>(f, path, "roll_bins");
   map.samples_ = get<std::int64_t>(f, path, "samples");
   map.build_time_s_ = get<double>(f, path, "build_time");
-  if (!(map.voxel_ > 0.0) || map.nx_ <= 0 || map.ny_ <= 0 || map.nz_ <= 0 || map.nx_ > 4096 || map.ny_ > 4096 || map.nz_ > 4096 ||
-      map.direction_subdivisions_ < 0 || map.direction_subdivisions_ > 3 || map.roll_bins_ < 1 || map.roll_bins_ > 64)
+  if (!(map.voxel_ > 0.0) || map.nx_ <= 0 || map.ny_ <= 0 || map.nz_ <= 0 || map.nx_ > 4096 || map.ny_ > 4096 ||
+      map.nz_ > 4096 || map.direction_subdivisions_ < 0 || map.direction_subdivisions_ > 3 || map.roll_bins_ < 1 ||
+      map.roll_bins_ > 64)
     throw Error(path, "bad grid header");
   map.makeDirections();
   const std::size_t n = static_cast<std::size_t>(map.nx_) * map.ny_ * map.nz_ * map.orientationBins();
   map.bits_.resize(n);
-  if (!f.read(reinterpret_cast<char*>(map.bits_.data()), static_cast<std::streamsize>(n))) throw Error(path, "file ends early (bins)");
+  if (!f.read(reinterpret_cast<char*>(map.bits_.data()), static_cast<std::streamsize>(n)))
+    throw Error(path, "file ends early (bins)");
   return map;
 }
 

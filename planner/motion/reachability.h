@@ -19,18 +19,22 @@
 namespace graspsim {
 
 struct ReachabilityOptions {
-  long samples = 1000000;          ///< configurations sampled
-  double voxel_size = 0.05;        ///< m
+  long samples = 1000000;  ///< configurations sampled
+  // Defaults: on compare_obstacle's planned grasps, 1e6 samples with 0.1 m voxels and approach
+  // bins only kept 6 of the 7 IK-reachable grasps and dropped 10 of the 13 others; 0.05 m or
+  // roll bins lost most reachable grasps to sampling holes.
+  double voxel_size = 0.1;         ///< m
   int direction_subdivisions = 0;  ///< approach axis bins: 20 * 4^s geodesic faces
-  int roll_bins = 4;               ///< bins of the roll about the approach axis
+  int roll_bins = 1;               ///< bins of the roll about the approach axis
 };
 
 class ReachabilityMap {
  public:
   /// Samples `group` (other joints at q_full's values) and records `frame` poses with the
   /// approach axis approach_F (frame coordinates). Deterministic for a given seed.
-  static ReachabilityMap build(const Robot& robot, const JointGroup& group, int frame, const Eigen::Vector3d& approach_F,
-                               const Eigen::VectorXd& q_full, const ReachabilityOptions& options, std::uint64_t seed);
+  static ReachabilityMap build(const Robot& robot, const JointGroup& group, int frame,
+                               const Eigen::Vector3d& approach_F, const Eigen::VectorXd& q_full,
+                               const ReachabilityOptions& options, std::uint64_t seed);
 
   /// Whether the bin of X_RF (frame pose in the robot root frame) was reached.
   bool isReachable(const Eigen::Isometry3d& X_RF) const;
@@ -61,9 +65,9 @@ class ReachabilityMap {
   int direction_subdivisions_ = 0, roll_bins_ = 4;
   long samples_ = 0;
   double build_time_s_ = 0.0;
-  std::vector<Eigen::Vector3d> directions_;  // geodesic face centres (unit)
+  std::vector<Eigen::Vector3d> directions_;              // geodesic face centres (unit)
   std::vector<Eigen::Matrix<double, 3, 2>> roll_basis_;  // per direction: two unit axes normal to it
-  std::vector<std::uint8_t> bits_;  // 1 = reached
+  std::vector<std::uint8_t> bits_;                       // 1 = reached
 };
 
 }  // namespace graspsim

@@ -32,7 +32,8 @@ int BiRrt::extend(Tree& tree, int from, const Eigen::VectorXd& target, double li
   Eigen::VectorXd q_prev = q_from;
   int last = from;
   for (int k = 1; k <= steps; ++k) {
-    const Eigen::VectorXd q = (k == steps && reach == dist) ? target : Eigen::VectorXd(q_from + dir * (reach * k / steps));
+    const Eigen::VectorXd q =
+        (k == steps && reach == dist) ? target : Eigen::VectorXd(q_from + dir * (reach * k / steps));
     if (!validator_.isEdgeValid(q_prev, q)) return last;
     last = tree.add(q, last, Eigen::Isometry3d::Identity());
     q_prev = q;
@@ -82,7 +83,8 @@ std::vector<Eigen::VectorXd> BiRrt::solution() const {
   if (!solved()) return {};
   std::vector<Eigen::VectorXd> path = start_tree_.pathTo(bridge_start_);
   // The bridge nodes hold the same configuration: continue from the goal side's parent.
-  for (int id = goal_tree_.node(bridge_goal_).parent; id >= 0; id = goal_tree_.node(id).parent) path.push_back(goal_tree_.node(id).q);
+  for (int id = goal_tree_.node(bridge_goal_).parent; id >= 0; id = goal_tree_.node(id).parent)
+    path.push_back(goal_tree_.node(id).q);
   return path;
 }
 

@@ -31,7 +31,8 @@ BaselineContext::BaselineContext(std::shared_ptr<const Scene> s, const BaselineO
   if (!(o.edge_resolution_m > 0.0)) throw Error("--edge-resolution", "must be positive");
   if (!(o.ik_probability > 0.0 && o.ik_probability <= 1.0)) throw Error("--ik-probability", "must lie in (0, 1]");
   if (o.reachability && o.reachability->group() != group.name)
-    throw Error("--reachability", "the map is for group '" + o.reachability->group() + "', the query plans '" + group.name + "'");
+    throw Error("--reachability",
+                "the map is for group '" + o.reachability->group() + "', the query plans '" + group.name + "'");
   if (o.reachability && o.reachability->frame() != scene->robot->model.frames[hand.gcp_frame].name)
     throw Error("--reachability", "the map is for frame '" + o.reachability->frame() + "', not the hand's GCP");
   Eigen::VectorXd q0 = scene->q_start;
@@ -94,7 +95,8 @@ double BaselineContext::remaining() const {
   return o.timeout_s - seconds(t0, Clock::now());
 }
 
-Plan BaselineContext::buildPlan(const std::string& planner, const GraspGoal* goal, const std::vector<Eigen::VectorXd>& path) {
+Plan BaselineContext::buildPlan(const std::string& planner, const GraspGoal* goal,
+                                const std::vector<Eigen::VectorXd>& path) {
   Plan plan;
   plan.scene = scene->source;
   plan.planner = planner;
@@ -124,9 +126,9 @@ Plan BaselineContext::buildPlan(const std::string& planner, const GraspGoal* goa
     arm.path = path;
     std::mt19937_64 prune_rng(rng());
     const auto t = Clock::now();
-    arm.pruned_path = prunePath(arm.path, [this](const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
-      return validator->isEdgeValid(a, b);
-    }, prune_rng, o.pruning);
+    arm.pruned_path = prunePath(
+        arm.path, [this](const Eigen::VectorXd& a, const Eigen::VectorXd& b) { return validator->isEdgeValid(a, b); },
+        prune_rng, o.pruning);
     motion_s += seconds(t, Clock::now());
     PlanGrasp& g = arm.grasp;
     g.hand = hand.name;

@@ -26,18 +26,18 @@
 namespace graspsim {
 
 struct BaselineOptions {
-  std::string hand;      ///< "" = the scene task's (first) hand
-  std::string group;     ///< "" = the scene's group for that hand
-  std::string preshape;  ///< "" = the hand's default preshape
-  double timeout_s = 10.0;  ///< wall clock for the whole query, grasp planning included; <= 0: none
-  long max_iterations = 0;  ///< RRT iterations; 0: unlimited
+  std::string hand;                 ///< "" = the scene task's (first) hand
+  std::string group;                ///< "" = the scene's group for that hand
+  std::string preshape;             ///< "" = the hand's default preshape
+  double timeout_s = 10.0;          ///< wall clock for the whole query, grasp planning included; <= 0: none
+  long max_iterations = 0;          ///< RRT iterations; 0: unlimited
   double edge_resolution_m = 0.01;  ///< as Grasp-RRT
   /// Grasps planned per query (no grasp data exists beforehand), unless `grasps` is given.
   GraspPlannerOptions grasp_planner;
-  std::shared_ptr<const GraspSet> grasps;                ///< offline grasp set: skips grasp planning
+  std::shared_ptr<const GraspSet> grasps;               ///< offline grasp set: skips grasp planning
   std::shared_ptr<const ReachabilityMap> reachability;  ///< filter before IK (none: every grasp is tried)
   IkOptions ik;
-  RrtConnectOptions rrt;  ///< extension steps (its budget fields are set from the above)
+  RrtConnectOptions rrt;        ///< extension steps (its budget fields are set from the above)
   double ik_probability = 0.1;  ///< IK-RRT: chance per iteration of sampling the goal region
   HandClosingOptions closing;
   GraspEvaluationOptions evaluation;
@@ -46,9 +46,9 @@ struct BaselineOptions {
 
 /// A goal derived from a planned grasp.
 struct GraspGoal {
-  int grasp = -1;               ///< index in the grasp set
-  Eigen::VectorXd q;            ///< group configuration, hand in the preshape
-  HandClosingResult closing;    ///< the hand closed on the robot there
+  int grasp = -1;             ///< index in the grasp set
+  Eigen::VectorXd q;          ///< group configuration, hand in the preshape
+  HandClosingResult closing;  ///< the hand closed on the robot there
   GraspScore score;
 };
 
@@ -67,7 +67,9 @@ class BaselineContext {
   /// Seconds left of the query's time-out (infinity without one).
   double remaining() const;
   bool outOfTime() const { return remaining() <= 0.0; }
-  static double seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
+  static double seconds(Clock::time_point a, Clock::time_point b) {
+    return std::chrono::duration<double>(b - a).count();
+  }
 
   /// The Plan: success with the goal and path, or timeout.
   Plan buildPlan(const std::string& planner, const GraspGoal* goal, const std::vector<Eigen::VectorXd>& path);

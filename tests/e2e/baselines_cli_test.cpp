@@ -21,7 +21,12 @@ struct CliResult {
   int errLines() const { return static_cast<int>(std::count(err.begin(), err.end(), '\n')); }
 };
 
-std::string src(const std::string& rel) { return "'" + std::string(GRASPSIM_SOURCE_DIR) + "/" + rel + "'"; }
+std::string src(const std::string& rel) {
+  std::string quoted = "'";
+  quoted += GRASPSIM_SOURCE_DIR;
+  quoted += "/" + rel + "'";
+  return quoted;
+}
 
 std::string slurp(const std::filesystem::path& p) {
   std::ifstream in(p);
@@ -32,7 +37,8 @@ std::string slurp(const std::filesystem::path& p) {
 
 std::filesystem::path scratch() {
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  auto dir = std::filesystem::temp_directory_path() / "graspsim_e2e_baselines" / (std::string(info->test_suite_name()) + "." + info->name());
+  auto dir = std::filesystem::temp_directory_path() / "graspsim_e2e_baselines" /
+             (std::string(info->test_suite_name()) + "." + info->name());
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;
@@ -42,7 +48,8 @@ CliResult graspsim(const std::filesystem::path& dir, const std::string& args) {
   static int counter = 0;
   const auto out = dir / ("out" + std::to_string(++counter)), err = dir / ("err" + std::to_string(counter));
   // From the repository: the table2 suite reads scenes/.
-  const std::string cmd = "cd '" + std::string(GRASPSIM_SOURCE_DIR) + "' && " + std::string(GRASPSIM_EXE) + " " + args + " >'" + out.string() + "' 2>'" + err.string() + "'";
+  const std::string cmd = "cd '" + std::string(GRASPSIM_SOURCE_DIR) + "' && " + std::string(GRASPSIM_EXE) + " " + args +
+                          " >'" + out.string() + "' 2>'" + err.string() + "'";
   const int status = std::system(cmd.c_str());
   CliResult r;
   r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -63,7 +70,8 @@ TEST(BaselinesCli, Help) {
 TEST(BaselinesCli, GraspSetThenBothBaselinesGiveValidPlans) {
   const auto dir = scratch();
   const std::string grasps = (dir / "grasps.json").string();
-  const CliResult g = graspsim(dir, "grasps " + src("scenes/compare_free.yaml") + " --count 3 --trials 3000 --out '" + grasps + "'");
+  const CliResult g =
+      graspsim(dir, "grasps " + src("scenes/compare_free.yaml") + " --count 3 --trials 3000 --out '" + grasps + "'");
   ASSERT_EQ(g.code, 0) << g.err;
   EXPECT_EQ(g.errLines(), 1) << g.err;
   const auto j = nlohmann::json::parse(slurp(grasps));
@@ -71,8 +79,9 @@ TEST(BaselinesCli, GraspSetThenBothBaselinesGiveValidPlans) {
   EXPECT_GT(j["grasps"][0]["quality"].get<double>(), 0.0);
   for (const char* planner : {"rrt", "ik-rrt"}) {
     const std::string plan = (dir / (std::string(planner) + ".json")).string();
-    const CliResult p = graspsim(dir, "plan " + src("scenes/compare_free.yaml") + " --planner " + planner + " --grasps '" + grasps +
-                                    "' --timeout 0 --iterations 3000 --seed 3 --out '" + plan + "'");
+    const CliResult p =
+        graspsim(dir, "plan " + src("scenes/compare_free.yaml") + " --planner " + planner + " --grasps '" + grasps +
+                          "' --timeout 0 --iterations 3000 --seed 3 --out '" + plan + "'");
     ASSERT_EQ(p.code, 0) << planner << ": " << p.err;
     EXPECT_EQ(nlohmann::json::parse(slurp(plan))["planner"], planner);
     const CliResult v = graspsim(dir, "validate " + src("scenes/compare_free.yaml") + " '" + plan + "'");
@@ -83,13 +92,18 @@ TEST(BaselinesCli, GraspSetThenBothBaselinesGiveValidPlans) {
 TEST(BaselinesCli, ReachabilityMapIsWrittenAndRead) {
   const auto dir = scratch();
   const std::string map = (dir / "map.bin").string();
-  const CliResult r = graspsim(dir, "reachability " + src("scenes/compare_free.yaml") + " --samples 20000 --out '" + map + "'");
+  const CliResult r =
+      graspsim(dir, "reachability " + src("scenes/compare_free.yaml") + " --samples 20000 --out '" + map + "'");
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_GT(std::filesystem::file_size(map), 1000u);
   // A map for another group is refused by the planner.
   const std::string other = (dir / "other.bin").string();
-  ASSERT_EQ(graspsim(dir, "reachability " + src("scenes/compare_free.yaml") + " --group right_arm --samples 1000 --out '" + other + "'").code, 0);
-  const CliResult p = graspsim(dir, "plan " + src("scenes/compare_free.yaml") + " --planner rrt --reachability '" + other + "'");
+  ASSERT_EQ(graspsim(dir, "reachability " + src("scenes/compare_free.yaml") +
+                              " --group right_arm --samples 1000 --out '" + other + "'")
+                .code,
+            0);
+  const CliResult p =
+      graspsim(dir, "plan " + src("scenes/compare_free.yaml") + " --planner rrt --reachability '" + other + "'");
   EXPECT_EQ(p.code, 2);
   EXPECT_EQ(p.errLines(), 1) << p.err;
   EXPECT_NE(p.err.find("--reachability"), std::string::npos) << p.err;
@@ -99,11 +113,12 @@ TEST(BaselinesCli, Table2SuiteWritesTheTableJsonLinesAndTheOmplLog) {
   // A 1 s budget: the runs may time out; this checks the layout and the files, not the speed.
   const auto dir = scratch();
   const std::string jsonl = (dir / "runs.jsonl").string(), log = (dir / "runs.log").string();
-  const CliResult r = graspsim(dir, "bench --suite table2 --runs 1 --timeout 1 --reachability-samples 20000 --out '" + jsonl +
-                                        "' --ompl-log '" + log + "'");
+  const CliResult r = graspsim(dir, "bench --suite table2 --runs 1 --timeout 1 --reachability-samples 20000 --out '" +
+                                        jsonl + "' --ompl-log '" + log + "'");
   ASSERT_EQ(r.code, 0) << r.err;
-  for (const char* text : {"| Total | Grasp Planning | IK-Solving | Motion Planning |", "reachability map (built once",
-                           "No Obstacle, 50 grasps", "With Obstacle, 200 grasps", "| RRT |", "| IK-RRT |", "| Grasp-RRT |"})
+  for (const char* text :
+       {"| Total | Grasp Planning | IK-Solving | Motion Planning |", "reachability map (built once",
+        "No Obstacle, 50 grasps", "With Obstacle, 200 grasps", "| RRT |", "| IK-RRT |", "| Grasp-RRT |"})
     EXPECT_NE(r.out.find(text), std::string::npos) << text << "\n" << r.out;
   std::ifstream in(jsonl);
   std::string line;
@@ -119,8 +134,9 @@ TEST(BaselinesCli, Table2SuiteWritesTheTableJsonLinesAndTheOmplLog) {
   // The OMPL log: preamble, then per planner its properties, one run and a closing ".".
   const std::string text = slurp(log);
   EXPECT_EQ(text.rfind("graspsim version ", 0), 0u);
-  for (const char* part : {"\nExperiment graspsim_table2\n", " seconds per run\n", " runs per planner\n", "\n6 planners\n",
-                           "\nrrt@compare_free\n0 common properties\n", "\ntime REAL\nsolved BOOLEAN\n", "\n1 runs\n"})
+  for (const char* part :
+       {"\nExperiment graspsim_table2\n", " seconds per run\n", " runs per planner\n", "\n6 planners\n",
+        "\nrrt@compare_free\n0 common properties\n", "\ntime REAL\nsolved BOOLEAN\n", "\n1 runs\n"})
     EXPECT_NE(text.find(part), std::string::npos) << part;
   int closers = 0;
   for (std::size_t p = text.find("\n.\n"); p != std::string::npos; p = text.find("\n.\n", p + 1)) ++closers;
@@ -137,8 +153,10 @@ TEST(BaselinesCli, BadInputIsOneLineAndExitTwo) {
   };
   const Case cases[] = {
       {"grasps " + src("scenes/compare_free.yaml") + " --count 0 --out '" + (dir / "g.json").string() + "'", "--count"},
-      {"reachability " + src("scenes/compare_free.yaml") + " --voxel -1 --out '" + (dir / "m.bin").string() + "'", "--voxel"},
-      {"plan " + src("scenes/compare_free.yaml") + " --planner rrt --grasps '" + bad + "'", "grasps[0].gcp_pose_object"},
+      {"reachability " + src("scenes/compare_free.yaml") + " --voxel -1 --out '" + (dir / "m.bin").string() + "'",
+       "--voxel"},
+      {"plan " + src("scenes/compare_free.yaml") + " --planner rrt --grasps '" + bad + "'",
+       "grasps[0].gcp_pose_object"},
       {"plan " + src("scenes/compare_free.yaml") + " --planner ik-rrt --reachability '" + nomap + "'", "missing.bin"},
       {"plan " + src("scenes/compare_free.yaml") + " --planner ik-rrt --ik-probability 0", "--ik-probability"},
       {"plan " + src("scenes/compare_free.yaml") + " --planner nope", "--planner"},

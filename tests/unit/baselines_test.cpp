@@ -197,7 +197,8 @@ TEST(GraspPlanner, GraspsAreForceClosureAndTheOpenHandIsCollisionFree) {
     const GraspScore score = eval.score(closing.contacts);
     EXPECT_TRUE(score.force_closure);
     EXPECT_NEAR(score.quality, g.quality, 1e-9);
-    for (const auto& [name, value] : g.finger_values) EXPECT_NEAR(closing.q[m.joints[m.findJoint(name)].q_index], value, 1e-12) << name;
+    for (const auto& [name, value] : g.finger_values)
+      EXPECT_NEAR(closing.q[m.joints[m.findJoint(name)].q_index], value, 1e-12) << name;
   }
 }
 
@@ -214,10 +215,13 @@ TEST(GraspPlanner, SameSeedSameGraspsAndAJsonRoundTrip) {
     EXPECT_EQ(c.grasps[i].finger_values, a.grasps[i].finger_values);
     EXPECT_EQ(c.grasps[i].quality, a.grasps[i].quality);
   }
-  EXPECT_NE(test::errorOf([] { graspSetFromJson(R"({"format": 1, "hand": "right"})", "g.json"); }).find("g.json: grasps"),
-            std::string::npos);
-  EXPECT_NE(test::errorOf([] { graspSetFromJson(R"({"format": 1, "hand": "right", "grasps": [{"gcp_pose_object": {"xyz": [0, 0]}}]})", "g.json"); })
-                .find("grasps[0].gcp_pose_object"),
+  EXPECT_NE(
+      test::errorOf([] { graspSetFromJson(R"({"format": 1, "hand": "right"})", "g.json"); }).find("g.json: grasps"),
+      std::string::npos);
+  EXPECT_NE(test::errorOf([] {
+              graspSetFromJson(R"({"format": 1, "hand": "right", "grasps": [{"gcp_pose_object": {"xyz": [0, 0]}}]})",
+                               "g.json");
+            }).find("grasps[0].gcp_pose_object"),
             std::string::npos);
 }
 
@@ -229,7 +233,8 @@ TEST(Reachability, MapsSampledPosesAndRoundTrips) {
   o.samples = 200000;
   o.voxel_size = 0.1;
   o.roll_bins = 2;
-  const ReachabilityMap map = ReachabilityMap::build(*scene->robot, g, hand.gcp_frame, hand.approach_G, scene->q_start, o, 1);
+  const ReachabilityMap map =
+      ReachabilityMap::build(*scene->robot, g, hand.gcp_frame, hand.approach_G, scene->q_start, o, 1);
   EXPECT_GT(map.filledBins(), 0);
   EXPECT_LT(map.filledBins(), map.totalBins());
   // Far away: outside the grid.
@@ -239,7 +244,8 @@ TEST(Reachability, MapsSampledPosesAndRoundTrips) {
   EXPECT_EQ(map.binOf(far), -1);
   // Poses of fresh random configurations land mostly in reached bins (sampling leaves holes).
   std::mt19937_64 rng(99);
-  const Eigen::VectorXd lo = g.gather(scene->robot->model.lowerLimits()), hi = g.gather(scene->robot->model.upperLimits());
+  const Eigen::VectorXd lo = g.gather(scene->robot->model.lowerLimits()),
+                        hi = g.gather(scene->robot->model.upperLimits());
   int hits = 0;
   const int n = 500;
   for (int k = 0; k < n; ++k) {
@@ -336,8 +342,9 @@ TEST(Baselines, ReachabilityMapMustMatchTheGroup) {
   const HandSpec& hand = scene->robot->requireHand("right", "t");
   ReachabilityOptions ro;
   ro.samples = 1000;
-  auto map = std::make_shared<ReachabilityMap>(ReachabilityMap::build(
-      *scene->robot, scene->robot->requireGroup("right_arm", "t"), hand.gcp_frame, hand.approach_G, scene->q_start, ro, 1));
+  auto map = std::make_shared<ReachabilityMap>(
+      ReachabilityMap::build(*scene->robot, scene->robot->requireGroup("right_arm", "t"), hand.gcp_frame,
+                             hand.approach_G, scene->q_start, ro, 1));
   BaselineOptions o = baselineBudget();
   o.reachability = map;
   EXPECT_NE(test::errorOf([&] { planStepwiseRrt(scene, o, 1); }).find("--reachability"), std::string::npos);

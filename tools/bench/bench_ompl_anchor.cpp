@@ -12,17 +12,18 @@
 //
 //   bench_ompl_anchor [--runs 50] [--seed 1] [--timeout 10] [--range R] [--scenes DIR]
 
-#include <CLI/CLI.hpp>
-#include <algorithm>
-#include <chrono>
-#include <iomanip>
-#include <iostream>
 #include <ompl/base/MotionValidator.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/geometric/SimpleSetup.h>
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
+
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <chrono>
+#include <iomanip>
+#include <iostream>
 
 #include "collision/collision_world.h"
 #include "grasp/grasp_planner.h"
@@ -47,7 +48,8 @@ Eigen::VectorXd toEigen(const ob::State* s, int n) {
 /// OMPL's edge check delegated to ours: the same points are checked in the same order.
 class DelegatingMotionValidator : public ob::MotionValidator {
  public:
-  DelegatingMotionValidator(const ob::SpaceInformationPtr& si, graspsim::MotionValidator& v) : ob::MotionValidator(si), v_(v) {}
+  DelegatingMotionValidator(const ob::SpaceInformationPtr& si, graspsim::MotionValidator& v)
+      : ob::MotionValidator(si), v_(v) {}
   bool checkMotion(const ob::State* s1, const ob::State* s2) const override {
     const bool ok = v_.isEdgeValid(toEigen(s1, v_.group().size()), toEigen(s2, v_.group().size()));
     (ok ? valid_ : invalid_)++;
@@ -132,7 +134,8 @@ int main(int argc, char** argv) {
 
     auto space = std::make_shared<ob::RealVectorStateSpace>(group.size());
     ob::RealVectorBounds bounds(group.size());
-    const Eigen::VectorXd lo = group.gather(scene->robot->model.lowerLimits()), hi = group.gather(scene->robot->model.upperLimits());
+    const Eigen::VectorXd lo = group.gather(scene->robot->model.lowerLimits()),
+                          hi = group.gather(scene->robot->model.upperLimits());
     for (int i = 0; i < group.size(); ++i) {
       bounds.setLow(i, lo[i]);
       bounds.setHigh(i, hi[i]);
@@ -154,13 +157,15 @@ int main(int argc, char** argv) {
       t = Clock::now();
       graspsim::BiRrt birrt(validator, start, ro);
       birrt.addGoalRoot(goal);
-      while (!birrt.solved() && std::chrono::duration<double>(Clock::now() - t).count() < timeout) birrt.iterate(rng_plain);
+      while (!birrt.solved() && std::chrono::duration<double>(Clock::now() - t).count() < timeout)
+        birrt.iterate(rng_plain);
       const double t_plain = std::chrono::duration<double>(Clock::now() - t).count();
       // OMPL, same start, goal and checking.
       og::SimpleSetup ss(space);
       const int n = group.size();
       ss.setStateValidityChecker([&](const ob::State* s) { return validator.isValid(toEigen(s, n)); });
-      ss.getSpaceInformation()->setMotionValidator(std::make_shared<DelegatingMotionValidator>(ss.getSpaceInformation(), validator));
+      ss.getSpaceInformation()->setMotionValidator(
+          std::make_shared<DelegatingMotionValidator>(ss.getSpaceInformation(), validator));
       ob::ScopedState<> s(space), g(space);
       for (int i = 0; i < n; ++i) {
         s[i] = start[i];
@@ -184,18 +189,19 @@ int main(int argc, char** argv) {
       if (mine.solved && omple_solved) ratios.push_back(t_ours / t_ompl);
       if (birrt.solved() && omple_solved) plain_ratios.push_back(t_plain / t_ompl);
     }
-    std::cout << name << " (" << goals.size() << " IK goals, " << runs << " runs, seeds " << seed << ".." << seed + runs - 1
-              << "): ours solved " << ours_solved << ", median " << 1000.0 * median(ours) << " ms; OMPL RRTConnect (range "
-              << range << ") solved " << theirs_solved << ", median " << 1000.0 * median(theirs)
-              << " ms; ratio of medians " << median(ours) / median(theirs) << ", median per-run ratio ours/OMPL "
-              << median(ratios) << "\n";
-    std::cout << "  without the first direct connection: ours solved " << plain_solved << ", median " << 1000.0 * median(plain)
-              << " ms, ratio of medians " << median(plain) / median(theirs) << ", median per-run ratio " << median(plain_ratios)
-              << "\n";
+    std::cout << name << " (" << goals.size() << " IK goals, " << runs << " runs, seeds " << seed << ".."
+              << seed + runs - 1 << "): ours solved " << ours_solved << ", median " << 1000.0 * median(ours)
+              << " ms; OMPL RRTConnect (range " << range << ") solved " << theirs_solved << ", median "
+              << 1000.0 * median(theirs) << " ms; ratio of medians " << median(ours) / median(theirs)
+              << ", median per-run ratio ours/OMPL " << median(ratios) << "\n";
+    std::cout << "  without the first direct connection: ours solved " << plain_solved << ", median "
+              << 1000.0 * median(plain) << " ms, ratio of medians " << median(plain) / median(theirs)
+              << ", median per-run ratio " << median(plain_ratios) << "\n";
     ratios_all.insert(ratios_all.end(), ratios.begin(), ratios.end());
     plain_all.insert(plain_all.end(), plain_ratios.begin(), plain_ratios.end());
   }
-  std::cout << "all scenes: median per-run time ratio ours / OMPL = " << median(ratios_all) << " (target <= 1.0); without "
+  std::cout << "all scenes: median per-run time ratio ours / OMPL = " << median(ratios_all)
+            << " (target <= 1.0); without "
             << "the first direct connection " << median(plain_all) << "\n";
   return 0;
 }

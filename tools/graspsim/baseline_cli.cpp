@@ -12,10 +12,13 @@ namespace graspsim::cli {
 bool isBaselinePlanner(const std::string& planner) { return planner == "rrt" || planner == "ik-rrt"; }
 
 void addBaselinePlanOptions(CLI::App* sub, BaselineArgs& a) {
-  sub->add_option("--grasps", a.grasps_file, "rrt / ik-rrt: use this grasp set (graspsim grasps) instead of planning one");
+  sub->add_option("--grasps", a.grasps_file,
+                  "rrt / ik-rrt: use this grasp set (graspsim grasps) instead of planning one");
   sub->add_option("--grasp-count", a.grasp_count, "rrt / ik-rrt: grasps planned per query")->capture_default_str();
-  sub->add_option("--reachability", a.reachability_file, "rrt / ik-rrt: reachability map (graspsim reachability) to filter grasps");
-  sub->add_option("--ik-probability", a.ik_probability, "ik-rrt: probability of an IK sample per iteration")->capture_default_str();
+  sub->add_option("--reachability", a.reachability_file,
+                  "rrt / ik-rrt: reachability map (graspsim reachability) to filter grasps");
+  sub->add_option("--ik-probability", a.ik_probability, "ik-rrt: probability of an IK sample per iteration")
+      ->capture_default_str();
 }
 
 void validateBaselineArgs(const BaselineArgs& a) {
@@ -40,7 +43,8 @@ BaselineOptions baselineOptions(const GraspRrtOptions& c, const BaselineArgs& a)
   o.grasp_planner.count = a.grasp_count;
   o.ik_probability = a.ik_probability;
   if (!a.grasps_file.empty()) o.grasps = std::make_shared<GraspSet>(loadGraspSet(a.grasps_file));
-  if (!a.reachability_file.empty()) o.reachability = std::make_shared<ReachabilityMap>(ReachabilityMap::load(a.reachability_file));
+  if (!a.reachability_file.empty())
+    o.reachability = std::make_shared<ReachabilityMap>(ReachabilityMap::load(a.reachability_file));
   return o;
 }
 

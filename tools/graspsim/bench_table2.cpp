@@ -33,7 +33,9 @@ struct Row {
   std::vector<double> total, grasp, ik, motion, quality;
 };
 
-double mean(const std::vector<double>& v) { return v.empty() ? NAN : std::accumulate(v.begin(), v.end(), 0.0) / v.size(); }
+double mean(const std::vector<double>& v) {
+  return v.empty() ? NAN : std::accumulate(v.begin(), v.end(), 0.0) / v.size();
+}
 double median(std::vector<double> v) {
   if (v.empty()) return NAN;
   std::sort(v.begin(), v.end());
@@ -77,7 +79,8 @@ int runTable2Suite(const Table2Options& o) {
   for (const auto& s : scenes)
     if (s->groupForHand(s->task.hands.front()).name != group.name || s->task.hands.front() != hand.name ||
         !(s->q_start - s0.q_start).isZero() || !s->X_WR.isApprox(s0.X_WR))
-      throw Error(s->source, "the Table II scenes must share the hand, group, robot pose and start (one reachability map)");
+      throw Error(s->source,
+                  "the Table II scenes must share the hand, group, robot pose and start (one reachability map)");
   ReachabilityOptions ro;
   ro.samples = o.reachability_samples;
   const auto map = std::make_shared<ReachabilityMap>(
@@ -140,8 +143,7 @@ int runTable2Suite(const Table2Options& o) {
         if (jsonl) jsonl << j.dump() << '\n' << std::flush;
         if (ompl) ompl->addRun(scene->name, planner, plan, seed, t_grasp, t_ik, t_motion);
       }
-      if (tty)
-        std::cerr << "\r" << scene->name << ": run " << r + 1 << "/" << o.runs << "   " << std::flush;
+      if (tty) std::cerr << "\r" << scene->name << ": run " << r + 1 << "/" << o.runs << "   " << std::flush;
     }
     if (tty) std::cerr << '\n';
   }
@@ -150,19 +152,21 @@ int runTable2Suite(const Table2Options& o) {
   std::cout << "Table II: RRT (stepwise), IK-RRT and Grasp-RRT, " << o.runs << " runs each, seeds " << o.seed << ".."
             << o.seed + o.runs - 1 << ", time-out " << o.timeout << " s per query; means over the solved runs\n";
   std::cout << "reachability map (built once, not in the rows): group " << group.name << ", " << map->samples()
-            << " samples, " << map->filledBins() << "/" << map->totalBins() << " bins, " << ms(map->buildTime()) << "\n\n";
+            << " samples, " << map->filledBins() << "/" << map->totalBins() << " bins, " << ms(map->buildTime())
+            << "\n\n";
   std::cout << "| | solved | Total | Grasp Planning | IK-Solving | Motion Planning | median total | quality |\n"
                "|---|---|---|---|---|---|---|---|\n";
   const std::map<std::string, std::string> label = {{"rrt", "RRT"}, {"ik-rrt", "IK-RRT"}, {"grasp-rrt", "Grasp-RRT"}};
   for (const auto& [name, count] : cases) {
-    std::cout << "| " << (name == "compare_free" ? "No Obstacle" : "With Obstacle") << ", " << count << " grasps | | | | | | | |\n";
+    std::cout << "| " << (name == "compare_free" ? "No Obstacle" : "With Obstacle") << ", " << count
+              << " grasps | | | | | | | |\n";
     for (const auto& planner : planners) {
       const Row& row = rows[name][planner];
       const bool baseline = planner != "grasp-rrt";
-      std::cout << "| " << label.at(planner) << " | " << row.solved << "/" << row.runs << " | " << ms(mean(row.total)) << " | "
-                << (baseline ? ms(mean(row.grasp)) : "-") << " | " << (planner == "rrt" ? ms(mean(row.ik)) : "-") << " | "
-                << ms(mean(row.motion)) << " | " << ms(median(row.total)) << " | " << std::setprecision(4) << std::fixed
-                << mean(row.quality) << " |\n";
+      std::cout << "| " << label.at(planner) << " | " << row.solved << "/" << row.runs << " | " << ms(mean(row.total))
+                << " | " << (baseline ? ms(mean(row.grasp)) : "-") << " | "
+                << (planner == "rrt" ? ms(mean(row.ik)) : "-") << " | " << ms(mean(row.motion)) << " | "
+                << ms(median(row.total)) << " | " << std::setprecision(4) << std::fixed << mean(row.quality) << " |\n";
     }
   }
   std::cout << '\n';
@@ -170,9 +174,11 @@ int runTable2Suite(const Table2Options& o) {
     const double g = mean(rows[name]["grasp-rrt"].total);
     for (const char* b : {"rrt", "ik-rrt"}) {
       const double t = mean(rows[name][b].total);
+      const Row &gr = rows[name]["grasp-rrt"], &br = rows[name][b];
       std::cout << name << ": Grasp-RRT is " << std::setprecision(1) << std::fixed << t / g << "x faster than "
-                << label.at(b) << " (mean totals; the paper: " << (name == std::string("compare_free") ? ">= 8x" : ">= 2.4x")
-                << ")\n";
+                << label.at(b) << " (mean totals over solved runs: Grasp-RRT solved " << gr.solved << "/" << gr.runs
+                << ", " << label.at(b) << " " << br.solved << "/" << br.runs
+                << "; the paper: " << (name == std::string("compare_free") ? ">= 8x" : ">= 2.4x") << ")\n";
     }
   }
   return 0;

@@ -8,9 +8,9 @@ namespace graspsim::cli {
 struct Table2Options {
   int runs = 50;
   unsigned long long seed = 1;
-  double timeout = 30.0;          ///< s per query and planner (grasp planning included)
-  std::string out;                ///< JSON lines, one per run
-  std::string ompl_log;           ///< OMPL benchmark log (ompl_benchmark_statistics.py, Planner Arena)
+  double timeout = 30.0;  ///< s per query and planner (grasp planning included)
+  std::string out;        ///< JSON lines, one per run
+  std::string ompl_log;   ///< OMPL benchmark log (ompl_benchmark_statistics.py, Planner Arena)
   long reachability_samples = 1000000;
   std::string scenes_dir = "scenes";
 };

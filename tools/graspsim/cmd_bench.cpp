@@ -54,6 +54,7 @@ int runBench(const BenchOptions& o) {
   if (!o.suite.empty()) {
     if (o.suite != "table2") throw Error("--suite", "unknown suite '" + o.suite + "' (available: table2)");
     if (!o.scene.empty()) throw Error("--scene", "the table2 suite sets its own scenes");
+    if (!o.hand.empty() || o.min_quality != 0.0) throw Error(o.hand.empty() ? "--min-quality" : "--hand", "the table2 suite sets its own");
     // The baselines plan 200 grasps per query on compare_obstacle (the paper: 9.6 s): 30 s unless told.
     return runTable2Suite({o.runs, o.seed, o.timeout_given ? o.timeout : 30.0, o.out, o.ompl_log, o.reachability_samples});
   }

@@ -47,16 +47,20 @@ int runGrasps(const GraspsOptions& o) {
 
 void addGraspsCommand(CLI::App& root, int& exit_code) {
   auto o = std::make_shared<GraspsOptions>();
-  CLI::App* sub = root.add_subcommand("grasps", "Plan a grasp set for the free-floating hand (exit 1 if fewer than --count were found)");
+  CLI::App* sub = root.add_subcommand(
+      "grasps", "Plan a grasp set for the free-floating hand (exit 1 if fewer than --count were found)");
   sub->add_option("scene", o->scene, "Scene file")->required();
   sub->add_option("--out", o->out, "Write the grasp set (JSON) here")->required();
   sub->add_option("--count", o->planner.count, "Grasps wanted")->capture_default_str();
   sub->add_option("--hand", o->planner.hand, "Hand (default: the scene task's)");
   sub->add_option("--preshape", o->planner.preshape, "Hand preshape (default: the hand's first)");
-  sub->add_option("--min-quality", o->planner.evaluation.min_quality, "Minimum grasp quality rho (0: any force-closure grasp)")
+  sub->add_option("--min-quality", o->planner.evaluation.min_quality,
+                  "Minimum grasp quality rho (0: any force-closure grasp)")
       ->capture_default_str();
-  sub->add_option("--min-contacts", o->planner.evaluation.min_contacts, "Minimum contacts on the object")->capture_default_str();
-  sub->add_option("--trials", o->planner.max_trials, "Approach trials (0: 200 per grasp wanted)")->capture_default_str();
+  sub->add_option("--min-contacts", o->planner.evaluation.min_contacts, "Minimum contacts on the object")
+      ->capture_default_str();
+  sub->add_option("--trials", o->planner.max_trials, "Approach trials (0: 200 per grasp wanted)")
+      ->capture_default_str();
   sub->add_option("--timeout", o->planner.timeout_s, "Wall-clock limit in s (0: none)")->capture_default_str();
   sub->add_option("--seed", o->seed, "Random seed")->capture_default_str();
   sub->callback([o, &exit_code] { exit_code = runGrasps(*o); });

@@ -28,12 +28,14 @@ int runReachability(const ReachabilityArgs& a) {
   if (!std::filesystem::is_directory(dir, ec)) throw Error(a.out, "the directory " + dir.string() + " does not exist");
   const auto scene = loadScene(a.scene);
   const HandSpec& hand = scene->robot->requireHand(a.hand.empty() ? scene->task.hands.front() : a.hand, "--hand");
-  const JointGroup& group = a.group.empty() ? scene->groupForHand(hand.name) : scene->robot->requireGroup(a.group, "--group");
-  const ReachabilityMap map = ReachabilityMap::build(*scene->robot, group, hand.gcp_frame, hand.approach_G, scene->q_start, a.map, a.seed);
+  const JointGroup& group =
+      a.group.empty() ? scene->groupForHand(hand.name) : scene->robot->requireGroup(a.group, "--group");
+  const ReachabilityMap map =
+      ReachabilityMap::build(*scene->robot, group, hand.gcp_frame, hand.approach_G, scene->q_start, a.map, a.seed);
   map.save(a.out);
-  std::cerr << std::fixed << std::setprecision(3) << "graspsim reachability: group " << group.name << ", frame " << map.frame()
-            << ", " << map.samples() << " samples, " << map.filledBins() << "/" << map.totalBins() << " bins reached, built in "
-            << map.buildTime() << " s; wrote " << a.out << '\n';
+  std::cerr << std::fixed << std::setprecision(3) << "graspsim reachability: group " << group.name << ", frame "
+            << map.frame() << ", " << map.samples() << " samples, " << map.filledBins() << "/" << map.totalBins()
+            << " bins reached, built in " << map.buildTime() << " s; wrote " << a.out << '\n';
   return 0;
 }
 

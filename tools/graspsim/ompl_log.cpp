@@ -16,11 +16,19 @@ namespace {
 
 /// The per-run properties: name with its type, as the format wants them.
 const std::vector<std::string>& propertyNames() {
-  static const std::vector<std::string> names = {
-      "time REAL",           "solved BOOLEAN",          "grasp planning time REAL", "ik solving time REAL",
-      "motion planning time REAL", "grasp quality REAL", "grasp contacts INTEGER",  "approach moves INTEGER",
-      "ik calls INTEGER",    "graph states INTEGER",    "collision checks INTEGER", "iterations INTEGER",
-      "seed INTEGER"};
+  static const std::vector<std::string> names = {"time REAL",
+                                                 "solved BOOLEAN",
+                                                 "grasp planning time REAL",
+                                                 "ik solving time REAL",
+                                                 "motion planning time REAL",
+                                                 "grasp quality REAL",
+                                                 "grasp contacts INTEGER",
+                                                 "approach moves INTEGER",
+                                                 "ik calls INTEGER",
+                                                 "graph states INTEGER",
+                                                 "collision checks INTEGER",
+                                                 "iterations INTEGER",
+                                                 "seed INTEGER"};
   return names;
 }
 

@@ -27,8 +27,8 @@ class OmplLogWriter {
   std::string path_, experiment_;
   double time_limit_s_;
   int runs_;
-  std::vector<std::string> order_;                    // "planner@scene" in first-seen order
-  std::map<std::string, std::vector<Run>> runs_by_;   // per planner@scene
+  std::vector<std::string> order_;                   // "planner@scene" in first-seen order
+  std::map<std::string, std::vector<Run>> runs_by_;  // per planner@scene
 };
 
 }  // namespace graspsim::cli
