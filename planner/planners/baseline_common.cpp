@@ -29,6 +29,8 @@ BaselineContext::BaselineContext(std::shared_ptr<const Scene> s, const BaselineO
       evaluator(*scene, o.evaluation, sharedOwsCache()),
       t0(Clock::now()) {
   if (!(o.edge_resolution_m > 0.0)) throw Error("--edge-resolution", "must be positive");
+  if (!(o.timeout_s > 0.0) && o.max_iterations <= 0)
+    throw Error("--timeout", "give a time-out or an iteration budget: an unbounded search may never end");
   if (!(o.ik_probability > 0.0 && o.ik_probability <= 1.0)) throw Error("--ik-probability", "must lie in (0, 1]");
   if (o.reachability && o.reachability->group() != group.name)
     throw Error("--reachability",

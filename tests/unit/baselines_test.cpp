@@ -337,6 +337,14 @@ TEST(BaselinesContract, SameSeedSamePlan) {
   }
 }
 
+TEST(Baselines, RefuseAnUnboundedSearch) {
+  BaselineOptions o;
+  o.timeout_s = 0.0;
+  o.max_iterations = 0;
+  EXPECT_NE(test::errorOf([&] { planIkRrt(compareFree(), o, 1); }).find("--timeout"), std::string::npos);
+  EXPECT_NE(test::errorOf([&] { planStepwiseRrt(compareFree(), o, 1); }).find("--timeout"), std::string::npos);
+}
+
 TEST(Baselines, ReachabilityMapMustMatchTheGroup) {
   const auto scene = compareFree();
   const HandSpec& hand = scene->robot->requireHand("right", "t");
