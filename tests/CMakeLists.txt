@@ -22,6 +22,7 @@ graspsim_add_gtest(unit_tests unit
   unit/grasp_test.cpp
   unit/grasp_rrt_test.cpp
   unit/wrench_space_test.cpp
+  unit/baselines_test.cpp
 )
 # The bimanual planner (label bimanual). It needs only the planner library, so that
 # tools/test-tsan can build it alone under ThreadSanitizer.
@@ -45,7 +46,7 @@ add_executable(make_bimanual_plan physics/make_bimanual_plan.cpp)
 target_link_libraries(make_bimanual_plan PRIVATE graspsim::planner graspsim::sim GTest::gtest)
 target_compile_definitions(make_bimanual_plan PRIVATE GRASPSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-add_executable(e2e_tests e2e/cli_test.cpp)
+add_executable(e2e_tests e2e/cli_test.cpp e2e/baselines_cli_test.cpp)
 target_link_libraries(e2e_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(e2e_tests PRIVATE GRASPSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GRASPSIM_EXE="$<TARGET_FILE:graspsim>")
 add_dependencies(e2e_tests graspsim)
@@ -58,6 +59,10 @@ if(GRASPSIM_BUILD_BENCH)
   add_test(NAME bench_render_smoke COMMAND bench_render --benchmark_min_time=0.001 --benchmark_repetitions=1)
   add_test(NAME bench_sim_smoke COMMAND bench_sim --benchmark_min_time=0.001 --benchmark_repetitions=1)
   set_tests_properties(bench_collision_smoke bench_wrench_space_smoke bench_render_smoke bench_sim_smoke PROPERTIES LABELS bench)
+  if(TARGET bench_ompl_anchor)
+    add_test(NAME bench_ompl_anchor_smoke COMMAND bench_ompl_anchor --runs 1 --timeout 5)
+    set_tests_properties(bench_ompl_anchor_smoke PROPERTIES LABELS bench)
+  endif()
 endif()
 
 # The committed robot model and scene meshes are what their generators write now.

@@ -1,14 +1,16 @@
 // graspsim plan SCENE [--hand H] [--seed N] [--timeout S] [--iterations N] [--min-quality Q]
 //                [--anytime S] [--save-search] --out plan.json
-// Plans a reach-and-grasp motion with Grasp-RRT, or with the bimanual Grasp-RRT for a scene
-// whose task has two hands (or --planner bimanual; see bimanual_cli.h). Exit 0 success, 1 no
-// solution within the budget (the plan is still written, with status "timeout"), 2 bad input.
+// Plans a reach-and-grasp motion with Grasp-RRT, with the bimanual Grasp-RRT for a scene whose
+// task has two hands (or --planner bimanual; see bimanual_cli.h), or with a classical baseline
+// (--planner rrt|ik-rrt; see baseline_cli.h). Exit 0 success, 1 no solution within the budget
+// (the plan is still written, with status "timeout"), 2 bad input.
 
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
 #include <memory>
 
+#include "baseline_cli.h"
 #include "bimanual_cli.h"
 #include "commands.h"
 #include "core/error.h"
@@ -23,6 +25,7 @@ struct PlanOptions {
   unsigned long long seed = 1;
   GraspRrtOptions rrt;
   BimanualCliOptions bimanual;
+  BaselineArgs baseline;
   bool quiet = false;
 };
 
@@ -39,8 +42,9 @@ void validate(const PlanOptions& o) {
   if (o.rrt.grasp_probability <= 0.0 || o.rrt.grasp_probability > 1.0) throw Error("--grasp-probability", "must lie in (0, 1]");
   if (o.rrt.evaluation.min_contacts < 2) throw Error("--min-contacts", "must be at least 2");
   positive(o.rrt.edge_resolution_m, "--edge-resolution");
-  if (o.planner != "grasp-rrt" && o.planner != "bimanual")
-    throw Error("--planner", "unknown planner '" + o.planner + "' (available: grasp-rrt, bimanual)");
+  if (o.planner != "grasp-rrt" && o.planner != "bimanual" && !isBaselinePlanner(o.planner))
+    throw Error("--planner", "unknown planner '" + o.planner + "' (available: grasp-rrt, bimanual, rrt, ik-rrt)");
+  validateBaselineArgs(o.baseline);
 }
 
 int runPlan(const PlanOptions& o) {
@@ -52,8 +56,9 @@ int runPlan(const PlanOptions& o) {
     std::error_code ec;
     if (!std::filesystem::is_directory(dir, ec)) throw Error(o.out, "the directory " + dir.string() + " does not exist");
   }
-  const Plan plan = useBimanualPlanner(o.planner, *scene, o.rrt.hand) ? planBimanual(scene, o.rrt, o.bimanual, o.seed)
-                                                                      : planGraspRrt(scene, o.rrt, o.seed);
+  const Plan plan = isBaselinePlanner(o.planner) ? planBaseline(o.planner, scene, baselineOptions(o.rrt, o.baseline), o.seed)
+                    : useBimanualPlanner(o.planner, *scene, o.rrt.hand) ? planBimanual(scene, o.rrt, o.bimanual, o.seed)
+                                                                          : planGraspRrt(scene, o.rrt, o.seed);
   if (!o.out.empty()) savePlan(plan, o.out);
   if (!o.quiet) {
     const PlanStats& s = plan.stats;
@@ -68,6 +73,7 @@ int runPlan(const PlanOptions& o) {
                   << plan.arms[k].hand << ")";
     }
     std::cerr << (o.out.empty() ? "" : "; wrote " + o.out) << '\n';
+    if (isBaselinePlanner(o.planner)) std::cerr << baselineSummary(plan) << '\n';
   }
   return plan.success() ? 0 : 1;
 }
@@ -95,6 +101,7 @@ void addPlanCommand(CLI::App& root, int& exit_code) {
       ->capture_default_str();
   sub->add_option("--edge-resolution", o->rrt.edge_resolution_m, "Edge check spacing: metres of robot motion")
       ->capture_default_str();
+  addBaselinePlanOptions(sub, o->baseline);
   sub->add_flag("--save-search", o->rrt.record_search, "Record the tree and approach edges in the plan (for render)");
   sub->add_flag("--quiet", o->quiet, "No summary line on stderr");
   addBimanualOptions(*sub, o->bimanual);
