@@ -10,7 +10,7 @@
 // and without that first attempt (plain RRT-Connect iterations, as OMPL's). Built only when
 // OMPL is found (optional dependency of the benchmarks).
 //
-//   bench_ompl_anchor [--runs 50] [--seed 1] [--timeout 10] [--range R] [--scenes DIR]
+//   bench_ompl_anchor [--runs 50] [--seed 1] [--timeout 10] [--range R] [--grasps 60] [--scenes DIR]
 
 #include <ompl/base/MotionValidator.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
@@ -91,15 +91,17 @@ int main(int argc, char** argv) {
   int runs = 50;
   unsigned seed = 1;
   double timeout = 10.0, range = 1.0;
+  int grasp_count = 60;
   std::string scenes = GRASPSIM_SOURCE_DIR "/scenes";
   app.add_option("--runs", runs, "Runs per scene")->capture_default_str();
   app.add_option("--seed", seed, "First seed")->capture_default_str();
   app.add_option("--timeout", timeout, "Time-out per run (s)")->capture_default_str();
   app.add_option("--range", range, "OMPL's range (our longest extension is 1.0 rad)")->capture_default_str();
   app.add_option("--scenes", scenes, "Scene folder")->capture_default_str();
+  app.add_option("--grasps", grasp_count, "Grasps planned per scene for the IK goals")->capture_default_str();
   CLI11_PARSE(app, argc, argv);
-  if (runs < 1 || !(timeout > 0.0) || !(range > 0.0)) {
-    std::cerr << "bench_ompl_anchor: --runs, --timeout and --range must be positive\n";
+  if (runs < 1 || grasp_count < 1 || !(timeout > 0.0) || !(range > 0.0)) {
+    std::cerr << "bench_ompl_anchor: --runs, --grasps, --timeout and --range must be positive\n";
     return 2;
   }
   ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
@@ -119,7 +121,7 @@ int main(int argc, char** argv) {
 
     // Goals: collision-free IK solutions of planned grasps.
     graspsim::GraspPlannerOptions gp;
-    gp.count = 60;
+    gp.count = grasp_count;
     const graspsim::GraspSet grasps = graspsim::planGrasps(scene, gp, seed);
     std::vector<Eigen::VectorXd> goals;
     std::mt19937_64 ik_rng(seed);
