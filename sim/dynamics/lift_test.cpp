@@ -170,8 +170,13 @@ LiftVerdict runLiftTest(const Scene& scene, const Plan& plan, const LiftTestOpti
         const auto it = values.find(jointOf(c.q).name);
         const double closed = it != values.end() ? it->second : c.open;
         c.closed = std::clamp(closed, lower[c.q], upper[c.q]);
-        c.target = std::clamp(closed + opt.squeeze_margin * fj.direction, lower[c.q], upper[c.q]);
-        c.effort = std::min(opt.grip_torque, jointOf(c.q).max_effort > 0 ? jointOf(c.q).max_effort : opt.grip_torque);
+        const Joint& joint = jointOf(c.q);
+        const double margin = joint.type == JointType::Prismatic ? opt.squeeze_margin_prismatic : opt.squeeze_margin;
+        c.target = std::clamp(closed + margin * fj.direction, lower[c.q], upper[c.q]);
+        if (!(joint.max_effort > 0))
+          throw Error(model.source, "joint " + joint.name + ": a finger joint needs an effort limit > 0 (<limit effort=...>) "
+                                    "for the lift test's grip");
+        c.effort = opt.grip_effort > 0 ? std::min(opt.grip_effort, joint.max_effort) : opt.grip_effort_fraction * joint.max_effort;
         if (opt.mutation == HandMutation::Open) c.closed = c.target = c.open;
         if (opt.mutation == HandMutation::OneFinger && static_cast<int>(f) != opt.active_finger) c.limp = true;
         fingers.push_back(c);

@@ -7,13 +7,20 @@
 //     joints' velocity limits (model: 1 rad/s) and `max_acceleration` (10 rad/s^2, the model
 //     facts); fingers hold the open preshape.
 //  2. close    — every finger joint's target moves from its open value to the planned closed
-//     value plus `squeeze_margin` (in its closing direction) at the joint's velocity limit; the
-//     motor effort is `grip_torque`. Once a finger stalls on the object its motor saturates and
-//     presses with exactly grip_torque: the grip force is grip_torque divided by the lever arm
-//     from the joint axis to the contact (about 0.02-0.06 m on the ARMAR-III fingers, so 0.5 N m
-//     gives ~8-25 N per joint); LiftVerdict::grip_force_n reports the measured sum of normal
-//     forces hand -> object during the hold (the spray bottle's five-finger grasp: 56 N, against
-//     a 2.9 N weight at μ = 0.6).
+//     value plus a squeeze margin (in its closing direction: `squeeze_margin` rad for a revolute
+//     finger joint, `squeeze_margin_prismatic` m for a prismatic one) at the joint's velocity
+//     limit. Once a finger stalls on the object its motor saturates and presses with its grip
+//     effort — N m for a revolute joint, N for a prismatic one, the unit of the joint's URDF
+//     effort limit. The rule: grip effort = `grip_effort_fraction` (1/4) of the finger joint's
+//     URDF effort (or `grip_effort`, if set, capped at it). ARMAR-III's finger joints (2 N m)
+//     press with 0.5 N m: divided by the lever arm to the contact (0.02-0.06 m) ~8-25 N per
+//     joint; the spray bottle's five-finger grasp measured 56 N in all against a 2.9 N weight at
+//     μ = 0.6. The Panda-like's prismatic fingers (70 N, the real gripper's rated continuous
+//     force) press with 17.5 N each: a pinch holds while 2 μ F > m (g + a_lift), for the 0.25 kg
+//     mug at μ = 0.6 F > 2.2 N, so 17.5 N is 8x that — the reserve an off-centre pinch needs,
+//     whose weight also twists the object about the pads (torsional friction, simulation.h).
+//     LiftVerdict::grip_force_n reports the measured sum of hand -> object normal forces
+//     during the hold.
 //  3. settle   — `settle_time` with everything held.
 //  4. lift     — the hands' GCPs move up along world z by the scene's lift height with a
 //     trapezoidal speed profile (<= `lift_speed` = 0.1 m/s) through the arm Jacobian (damped
@@ -52,8 +59,16 @@ struct LiftTestOptions {
   bool lock_unused_joints = true;   ///< joints outside the plan's groups and hands are locked
   double max_acceleration = 10.0;   ///< rad/s^2 (or m/s^2) for retiming; the URDF has none
   double arm_kp = 0.2;              ///< motor position gain (fraction of the error per step)
-  double grip_torque = 0.5;         ///< N m per finger joint (capped at the joint's effort)
-  double squeeze_margin = 0.3;      ///< rad past the planned closed value
+  /// Finger motor effort as a fraction of each finger joint's URDF effort limit (the rule above).
+  double grip_effort_fraction = 0.25;
+  /// > 0: this effort for every finger joint instead (N m revolute, N prismatic), capped at the
+  /// joint's URDF effort.
+  double grip_effort = 0.0;
+  double squeeze_margin = 0.3;             ///< rad past the planned closed value (revolute fingers)
+  /// m past the planned closed value (prismatic fingers): 1 cm asks the motor for
+  /// kp * 0.01 m / dt = 2 m/s, ten times the fingers' speed, so it stays saturated at the grip
+  /// effort while the object settles between the pads.
+  double squeeze_margin_prismatic = 0.01;
   double settle_time = 0.5;         ///< s
   double lift_speed = 0.1;          ///< m/s, the issue's upper bound
   double lift_acceleration = 0.5;   ///< m/s^2

@@ -1,5 +1,5 @@
 // graspsim simulate SCENE PLAN [--shake] [--json] [--out DIR]: replays a plan on the dynamic
-// ARMAR-III in Bullet — approach, close, settle, lift by the scene's lift height, hold 3 s,
+// robot in Bullet — approach, close, settle, lift by the scene's lift height, hold 3 s,
 // optionally shake — and prints the verdict. Exit 0 held, 1 dropped, 2 bad input (a plan for
 // another scene, unknown joints, waypoints of the wrong width: one line naming file and field).
 
@@ -23,7 +23,7 @@ namespace {
 struct SimulateOptions {
   std::string scene, plan, out;
   bool shake = false, json = false;
-  double grip_torque = LiftTestOptions{}.grip_torque;
+  double grip_effort = 0.0;  // 0: the rule (a quarter of each finger joint's URDF effort)
   double hold_time = LiftTestOptions{}.hold_time;
   double record_interval = 1.0 / 30.0;
   std::string preshape;
@@ -31,13 +31,13 @@ struct SimulateOptions {
 };
 
 int runSimulate(const SimulateOptions& o) {
-  if (!(o.grip_torque > 0.0)) throw Error("--grip-torque", "must be positive");
+  if (!(o.grip_effort >= 0.0)) throw Error("--grip-effort", "must not be negative");
   if (!(o.hold_time >= 0.0)) throw Error("--hold", "must not be negative");
   const auto scene = loadScene(o.scene);
   const Plan plan = loadPlan(o.plan);
   LiftTestOptions lo;
   lo.shake = o.shake;
-  lo.grip_torque = o.grip_torque;
+  lo.grip_effort = o.grip_effort;
   lo.hold_time = o.hold_time;
   lo.preshape = o.preshape;
   checkFrameOutput(o.frames);
@@ -77,7 +77,9 @@ void addSimulateCommand(CLI::App& root, int& exit_code) {
   sub->add_flag("--shake", o->shake, "Shake the hand along x, y and z after the hold");
   sub->add_flag("--json", o->json, "Print the verdict as JSON");
   sub->add_option("--out", o->out, "Write verdict.json and replay.json (recorded frames) into this directory");
-  sub->add_option("--grip-torque", o->grip_torque, "Finger motor torque in N m")->capture_default_str();
+  sub->add_option("--grip-effort,--grip-torque", o->grip_effort,
+                  "Finger motor effort, N m (revolute) or N (prismatic), capped at the URDF effort; "
+                  "default: a quarter of each finger joint's URDF effort");
   sub->add_option("--hold", o->hold_time, "Hold time in s")->capture_default_str();
   sub->add_option("--preshape", o->preshape, "Hand preshape during the approach (default: the plan's, else the hand's first)");
   sub->add_option("--frames", o->frames.dir, "Render the replay into DIR/frame_00000.png ...");
