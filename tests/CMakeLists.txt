@@ -33,6 +33,7 @@ graspsim_add_gtest(physics_tests physics
   physics/lift_test.cpp
   physics/bimanual_lift_test.cpp
   physics/state_test.cpp
+  physics/panda_lift_test.cpp
 )
 # Writes the hand-made bimanual plan in tests/physics/data (run by hand; not a test).
 add_executable(make_bimanual_plan physics/make_bimanual_plan.cpp)

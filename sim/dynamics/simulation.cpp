@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <set>
 
 #include "core/error.h"
 #include "dynamics/mass_properties.h"
@@ -177,7 +178,7 @@ struct Simulation::Impl {
     return compound;
   }
 
-  void buildRobot(const RobotModel& m) {
+  void buildRobot(const RobotModel& m, const std::set<int>& soft_links) {
     const int nl = static_cast<int>(m.links.size());
     std::vector<bool> active(m.nq(), options.active_joints.empty());
     for (int qi : options.active_joints) {
@@ -303,7 +304,9 @@ struct Simulation::Impl {
       col->setFriction(options.robot_friction);
       col->setRestitution(0.0);
       col->setRollingFriction(0.0);
-      col->setSpinningFriction(0.0);
+      // Soft-finger links: torsional friction (2/3) a per unit μ of the other body (file comment).
+      const bool soft = std::any_of(g.links.begin(), g.links.end(), [&](const auto& lx) { return soft_links.count(lx.first) > 0; });
+      col->setSpinningFriction(soft ? 2.0 / 3.0 * options.contact_patch_radius : 0.0);
       col->setActivationState(DISABLE_DEACTIVATION);
       if (gi == 0) {
         col->setCollisionFlags(col->getCollisionFlags() | btCollisionObject::CF_STATIC_OBJECT);
@@ -472,7 +475,12 @@ Simulation::Simulation(const Scene& scene, const RobotModel& model, const SimOpt
   info.m_timeStep = options.time_step;
   info.m_solverMode &= ~SOLVER_RANDMIZE_ORDER;  // deterministic constraint order (also Bullet's default)
 
-  s.buildRobot(model);
+  // Links of hands whose contacts are patches (flat pads): soft-finger contacts.
+  std::set<int> soft_links;
+  if (scene.robot && scene.robot->model.links.size() == model.links.size())
+    for (const HandSpec& h : scene.robot->hands)
+      if (h.contact_model == ContactModel::Patch) soft_links.insert(h.contact_links.begin(), h.contact_links.end());
+  s.buildRobot(model, soft_links);
 
   // The target object (free_bodies[0]): a compound of convex pieces of the simulator mesh.
   const TargetObject& o = scene.object;

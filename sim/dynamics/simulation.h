@@ -31,6 +31,17 @@
 //  * Friction: Bullet multiplies the two coefficients of a contact. Robot links get
 //    `robot_friction` = 1, so a hand-object contact has exactly the object's scene μ (the
 //    planner's μ); object-environment contacts get μ_object · μ_body.
+//  * Soft-finger contacts for patch hands (hand description `contact_model: patch`, flat pads):
+//    Bullet resolves a pad against a rim, an edge or a curved wall as one or two points, and
+//    two point contacts cannot resist a torque about the line between them (the object swings
+//    about it like a pendulum, undamped). A real pad touches over a small patch; for a disc of
+//    radius a under uniform pressure the friction torque about the normal is at most
+//    (2/3) μ a N. The contact links of such hands get Bullet's spinning friction (2/3) a; Bullet
+//    combines spinning friction as s_A μ_B + s_B μ_A, and every other body has s = 0, so a pad
+//    contact gets (2/3) a μ_object and nothing else changes. a = `contact_patch_radius` = 5 mm,
+//    a quarter of a 20 mm pad's width. Measured on panda_table_mug, seeds 1-20 planned, grip
+//    17.5 N: 3 of 20 held with a = 0, 13 with 2.5 mm, 14 with 5 mm, 15 with 10 mm. Point-contact
+//    hands (ARMAR-III's fingers) and all other links keep s = 0: Bullet's point contacts.
 //  * The target object's collision shape is a compound of convex pieces of its sim_mesh
 //    (convex_decomposition.h) so that hollow objects stay hollow; its mass is the scene's,
 //    its inertia that of the mesh solid at uniform density, about the scene's centre of mass.
@@ -59,6 +70,7 @@ struct SimOptions {
   double gravity = 9.81;         ///< m/s^2, along -z of the world
   double robot_friction = 1.0;   ///< μ of every robot link (product rule: contact μ = μ_other)
   double hull_margin = 5e-4;     ///< m, Bullet margin of object hulls (the hulls are shrunk by it first)
+  double contact_patch_radius = 0.005;  ///< m, soft-finger patch radius a (patch hands; file comment)
   double max_speed = 50.0;            ///< m/s of a free body; faster means the simulation blew up
   double max_angular_speed = 1000.0;  ///< rad/s (or m/s for prismatic joints) of a joint or a body's spin; a limp
                                       ///< finger whipping against its limit reaches ~60 rad/s, a blow-up 1e4+
