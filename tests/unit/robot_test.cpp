@@ -124,6 +124,16 @@ TEST(BadRobotInput, HandDescriptionProblemsNameTheField) {
   EXPECT_NO_THROW(loadRobot(urdf, hands(handWith("j1"))));
   EXPECT_NE(errorOf([&] { loadRobot(urdf, hands(handWith("jx"))); }).find("hands.h.fingers[0].joints[0].joint: unknown joint 'jx'"),
             std::string::npos);
+  // The contact model: point (default) or patch with 1-16 points per link.
+  EXPECT_EQ(loadRobot(urdf, hands(handWith("j1")))->hands.front().contact_model, ContactModel::Point);
+  const auto patch = loadRobot(urdf, hands(handWith("j1") + "    contact_model: patch\n    patch_points: 3\n"));
+  EXPECT_EQ(patch->hands.front().contact_model, ContactModel::Patch);
+  EXPECT_EQ(patch->hands.front().patch_points, 3);
+  EXPECT_NE(errorOf([&] { loadRobot(urdf, hands(handWith("j1") + "    contact_model: soft\n")); })
+                .find("hands.h.contact_model: expected point or patch, got 'soft'"),
+            std::string::npos);
+  EXPECT_NE(errorOf([&] { loadRobot(urdf, hands(handWith("j1") + "    patch_points: 0\n")); }).find("hands.h.patch_points: expected 1-16"),
+            std::string::npos);
 }
 
 }  // namespace
