@@ -429,23 +429,46 @@ CollisionWorld::CollisionWorld(std::shared_ptr<const Scene> scene, CollisionOpti
 
 CollisionWorld::~CollisionWorld() = default;
 
+void CollisionWorld::placeLink(int l) {
+  auto& lg = impl_->links[l];
+  bool first = true;
+  for (auto& p : lg.parts) {
+    p.place(state_.X_WL[l] * p.X_PS);
+    if (first) {
+      lg.aabb_min = p.aabb_min;
+      lg.aabb_max = p.aabb_max;
+      first = false;
+    } else {
+      lg.aabb_min.setMin(p.aabb_min);
+      lg.aabb_max.setMax(p.aabb_max);
+    }
+  }
+}
+
 void CollisionWorld::updatePoses() {
   updateKinematics(model(), scene_->X_WR, state_);
   for (int l : floating_links_) state_.X_WL[l] = floating_X_ * state_.X_WL[l];
-  for (int l : impl_->geometric_links) {
-    auto& lg = impl_->links[l];
-    bool first = true;
-    for (auto& p : lg.parts) {
-      p.place(state_.X_WL[l] * p.X_PS);
-      if (first) {
-        lg.aabb_min = p.aabb_min;
-        lg.aabb_max = p.aabb_max;
-        first = false;
-      } else {
-        lg.aabb_min.setMin(p.aabb_min);
-        lg.aabb_max.setMax(p.aabb_max);
-      }
-    }
+  for (int l : impl_->geometric_links) placeLink(l);
+}
+
+void CollisionWorld::setJointValue(int q_index, double value) {
+  const RobotModel& m = model();
+  if (q_index < 0 || q_index >= m.nq()) throw Error("configuration", "no joint value " + std::to_string(q_index));
+  state_.q[q_index] = value;
+  const int j = m.q_joints[q_index];
+  const auto floating = [this](int l) {
+    return std::find(floating_links_.begin(), floating_links_.end(), l) != floating_links_.end();
+  };
+  // Links come in topological order: the joint's subtree follows its child link.
+  for (int l = m.joints[j].child_link; l < static_cast<int>(m.links.size()); ++l) {
+    if (!m.isAncestorJoint(j, l)) continue;
+    const Joint& pj = m.joints[m.links[l].parent_joint];
+    state_.X_WL[l] = state_.X_WL[pj.parent_link] * jointTransform(pj, state_.q);
+    // Floating links carry the offset on top of their kinematic pose (as in updatePoses).
+    const bool moved = floating(l), parent_moved = floating(pj.parent_link);
+    if (moved && !parent_moved) state_.X_WL[l] = floating_X_ * state_.X_WL[l];
+    if (!moved && parent_moved) state_.X_WL[l] = floating_X_.inverse() * state_.X_WL[l];
+    if (impl_->links[l].has_geometry()) placeLink(l);
   }
 }
 

@@ -79,6 +79,9 @@ class CollisionWorld {
   /// updates link poses. Starts as the scene's start configuration.
   void setConfiguration(const Eigen::VectorXd& q_full);
   const Eigen::VectorXd& configuration() const { return state_.q; }
+  /// Changes one joint value and updates only the links below that joint (what closing a hand
+  /// needs: a finger step moves a few links, not the robot). Same poses as setConfiguration.
+  void setJointValue(int q_index, double value);
   /// Link poses at the current configuration.
   const RobotState& state() const { return state_; }
 
@@ -136,6 +139,7 @@ class CollisionWorld {
   Eigen::Isometry3d floating_X_ = Eigen::Isometry3d::Identity();
   std::unique_ptr<Impl> impl_;
   void updatePoses();
+  void placeLink(int link);  ///< the link's parts and bounding box at state_.X_WL[link]
   /// Limits, then the listed link tests (nullptr: skip that kind), first collision wins.
   CollisionReport checkParts(const Eigen::VectorXd& q_full, const std::vector<int>* env_links,
                              const std::vector<int>* object_links, const std::vector<int>* ignore_object,

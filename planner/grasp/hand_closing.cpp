@@ -73,7 +73,9 @@ HandClosingResult closeHand(CollisionWorld& world, const HandSpec& hand, const E
     return false;
   };
 
-  // Lockstep rounds: each moving joint of each finger takes one step.
+  // Lockstep rounds: each moving joint of each finger takes one step. A step moves only the
+  // links below its joint, so only those are updated (CollisionWorld::setJointValue).
+  world.setConfiguration(out.q);
   bool any_moving = true;
   while (any_moving) {
     any_moving = false;
@@ -88,7 +90,7 @@ HandClosingResult closeHand(CollisionWorld& world, const HandSpec& hand, const E
         const bool at_limit = js.spec.direction > 0 ? to >= limit : to <= limit;
         if (at_limit) to = limit;
         out.q[js.spec.q_index] = to;
-        world.setConfiguration(out.q);
+        world.setJointValue(js.spec.q_index, to);
         ++out.steps;
         if (blocked(js)) {
           // Bisect between the last free value and the blocked one.
@@ -96,11 +98,12 @@ HandClosingResult closeHand(CollisionWorld& world, const HandSpec& hand, const E
           for (int k = 0; k < options.refine_iterations; ++k) {
             const double mid = 0.5 * (free_value + hit_value);
             out.q[js.spec.q_index] = mid;
-            world.setConfiguration(out.q);
+            world.setJointValue(js.spec.q_index, mid);
             ++out.steps;
             (blocked(js) ? hit_value : free_value) = mid;
           }
           out.q[js.spec.q_index] = free_value;
+          world.setJointValue(js.spec.q_index, free_value);
           js.moving = false;
         } else if (at_limit) {
           js.moving = false;

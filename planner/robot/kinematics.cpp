@@ -22,18 +22,22 @@ JointGroup makeJointGroup(const RobotModel& model, const std::string& name, cons
   return g;
 }
 
+Eigen::Isometry3d jointTransform(const Joint& j, const Eigen::VectorXd& q) {
+  Eigen::Isometry3d X_PC = j.X_PJ;
+  if (j.type == JointType::Revolute || j.type == JointType::Continuous) {
+    X_PC.linear() = X_PC.linear() * rotationAbout(j.axis, q[j.q_index]);
+  } else if (j.type == JointType::Prismatic) {
+    X_PC.translation() += X_PC.linear() * (j.axis * q[j.q_index]);
+  }
+  return X_PC;
+}
+
 void updateKinematics(const RobotModel& model, const Eigen::Isometry3d& X_WB, RobotState& state) {
   state.X_WL.resize(model.links.size());
   state.X_WL[0] = X_WB;
   for (std::size_t l = 1; l < model.links.size(); ++l) {
     const Joint& j = model.joints[model.links[l].parent_joint];
-    Eigen::Isometry3d X_PC = j.X_PJ;
-    if (j.type == JointType::Revolute || j.type == JointType::Continuous) {
-      X_PC.linear() = X_PC.linear() * rotationAbout(j.axis, state.q[j.q_index]);
-    } else if (j.type == JointType::Prismatic) {
-      X_PC.translation() += X_PC.linear() * (j.axis * state.q[j.q_index]);
-    }
-    state.X_WL[l] = state.X_WL[j.parent_link] * X_PC;
+    state.X_WL[l] = state.X_WL[j.parent_link] * jointTransform(j, state.q);
   }
 }
 

@@ -41,6 +41,9 @@ struct RobotState {
   std::vector<Eigen::Isometry3d> X_WL;  ///< world pose of every link
 };
 
+/// The pose of joint j's child link in its parent link's frame at configuration q.
+Eigen::Isometry3d jointTransform(const Joint& j, const Eigen::VectorXd& q);
+
 /// Fills state.X_WL from state.q. Throws nothing; q must have model.nq() entries.
 void updateKinematics(const RobotModel& model, const Eigen::Isometry3d& X_WB, RobotState& state);
 

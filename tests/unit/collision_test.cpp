@@ -80,6 +80,39 @@ TEST(CollisionWorld, ChecksNameTheFirstCollidingPair) {
   EXPECT_EQ(world.check(q2(NAN)).kind, CollisionKind::NotFinite);
 }
 
+/// One joint changed by setJointValue gives exactly the poses (and the answers) of a full
+/// setConfiguration, also with floating links, whose offset sits on top of the kinematics.
+TEST(CollisionWorld, SetJointValueMatchesAFullUpdate) {
+  const auto scene = loadScene(sourcePath("scenes/kitchen_drawer_cup.yaml"));
+  const RobotModel& m = scene->robot->model;
+  const HandSpec& hand = scene->robot->requireHand("right", "t");
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.translation() = Eigen::Vector3d(0.05, -0.02, 0.03);
+  X.linear() = Eigen::AngleAxisd(0.3, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+  // The hand minus its thumb floats: the thumb's links stay on the arm, below a floating palm.
+  std::vector<int> floating;
+  for (int l : hand.links)
+    if (m.links[l].name.find("Thumb") == std::string::npos) floating.push_back(l);
+  for (bool with_floating : {false, true}) {
+    CollisionWorld partial(scene), full(scene);
+    if (with_floating) {
+      partial.setFloatingLinks(floating, X);
+      full.setFloatingLinks(floating, X);
+    }
+    Eigen::VectorXd q = scene->q_start;
+    partial.setConfiguration(q);
+    for (const auto& f : hand.fingers)
+      for (const auto& fj : f.joints) {
+        q[fj.q_index] += 0.4;
+        partial.setJointValue(fj.q_index, q[fj.q_index]);
+      }
+    full.setConfiguration(q);
+    for (std::size_t l = 0; l < m.links.size(); ++l)
+      EXPECT_TRUE(partial.state().X_WL[l].isApprox(full.state().X_WL[l], 1e-15)) << m.links[l].name;
+    for (int l : hand.contact_links) EXPECT_EQ(partial.linkHitsObject(l), full.linkHitsObject(l));
+  }
+}
+
 TEST(CollisionWorld, SelfCollisionHonoursAllowedPairs) {
   // The stub's sphere (r 0.03, 0.15 m out along the stub's z) sits at
   // (0.1 + 0.15 sin t, 0, 0.15 cos t); at t = -pi + 0.6 that is (0.015, 0, -0.124), inside the
