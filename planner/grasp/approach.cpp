@@ -52,7 +52,8 @@ bool limitedStep(const Eigen::MatrixXd& J, const Eigen::Matrix<double, 6, 1>& e,
   const auto outside = [&](const Eigen::VectorXd& x) {
     return (x.array() < lower.array()).any() || (x.array() > upper.array()).any();
   };
-  q_next = q + dampedSolve(J, e, o.damping);
+  Eigen::VectorXd dq = dampedSolve(J, e, o.damping);
+  q_next = q + dq;
   if (!outside(q_next)) return true;
   if (!o.clamp_joint_limits) return false;
   const Eigen::Index n = q.size();
@@ -60,7 +61,6 @@ bool limitedStep(const Eigen::MatrixXd& J, const Eigen::Matrix<double, 6, 1>& e,
   Eigen::VectorXd dq_locked = Eigen::VectorXd::Zero(n);
   std::vector<bool> locked(static_cast<std::size_t>(n), false);
   for (Eigen::Index round = 0; round < n; ++round) {
-    const Eigen::VectorXd dq = dq_locked + dampedSolve(J_free, e - J * dq_locked, o.damping);
     bool crossed = false;
     for (Eigen::Index i = 0; i < n; ++i) {
       if (locked[i]) continue;
@@ -77,6 +77,8 @@ bool limitedStep(const Eigen::MatrixXd& J, const Eigen::Matrix<double, 6, 1>& e,
       // Progress test: the linearised error must shrink, else the limits block this direction.
       return (e - J * (q_next - q)).norm() < e.norm() * (1.0 - 1e-3);
     }
+    // The locked joints sit on their limits; the free ones solve the rest of the error.
+    dq = dq_locked + dampedSolve(J_free, e - J * dq_locked, o.damping);
   }
   return false;
 }
