@@ -4,6 +4,11 @@
 
 namespace graspsim {
 
+OwsCache& sharedOwsCache() {
+  static OwsCache cache;
+  return cache;
+}
+
 GraspEvaluator::GraspEvaluator(const Scene& scene, const GraspEvaluationOptions& options, OwsCache& cache)
     : options_(options), X_OW_(scene.object.X_WO.inverse()) {
   const TriangleMesh& mesh = *scene.object.mesh;

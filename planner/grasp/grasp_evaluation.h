@@ -29,6 +29,10 @@ struct GraspScore {
   bool accepted = false; ///< enough contacts, force closure and ϱ >= ϱ_min
 };
 
+/// The process-wide object wrench space cache the planners score with: ε′ depends only on the
+/// object mesh and the wrench parameters, so it is computed once per process (thread safe).
+OwsCache& sharedOwsCache();
+
 class GraspEvaluator {
  public:
   /// Computes (or takes from `cache`) the object's ε′. The object frame: the scene's centre of

@@ -18,13 +18,6 @@ namespace {
 using Clock = std::chrono::steady_clock;
 using nlohmann::json;
 
-/// ε′ depends only on the object mesh and the wrench parameters: computed once per process,
-/// as Grasp-RRT does.
-OwsCache& sharedOwsCache() {
-  static OwsCache cache;
-  return cache;
-}
-
 /// The free hand at one GCP pose: moves the floating links there and tests them.
 class FreeHand {
  public:
@@ -72,13 +65,6 @@ std::vector<int> handSubtreeLinks(const RobotModel& model, const HandSpec& hand)
     for (int j : model.links[l].child_joints) stack.push_back(model.joints[j].child_link);
   }
   return out;
-}
-
-int requirePreshape(const HandSpec& hand, const std::string& name, const std::string& where) {
-  if (name.empty()) return 0;
-  for (std::size_t i = 0; i < hand.preshapes.size(); ++i)
-    if (hand.preshapes[i].name == name) return static_cast<int>(i);
-  throw Error(where, "hand '" + hand.name + "' has no preshape '" + name + "'");
 }
 
 GraspSet planGrasps(std::shared_ptr<const Scene> scene, const GraspPlannerOptions& o, std::uint64_t seed) {

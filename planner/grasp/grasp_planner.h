@@ -59,9 +59,6 @@ GraspSet planGrasps(std::shared_ptr<const Scene> scene, const GraspPlannerOption
 /// The hand's links that move with it when it floats free: the subtree of its base link.
 std::vector<int> handSubtreeLinks(const RobotModel& model, const HandSpec& hand);
 
-/// Index of a preshape by name ("" = 0); throws Error naming `where`.
-int requirePreshape(const HandSpec& hand, const std::string& name, const std::string& where);
-
 /// JSON round trip (format 1). Throws Error naming the file and field on bad input.
 std::string graspSetToJson(const GraspSet& set);
 GraspSet graspSetFromJson(const std::string& text, const std::string& where);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "core/error.h"
 #include "grasp/contact_patch.h"
 
 namespace graspsim {
@@ -30,6 +31,13 @@ bool stopsOnPalm(const RobotModel& m, const HandSpec& hand, int link) {
 }
 
 }  // namespace
+
+int requirePreshape(const HandSpec& hand, const std::string& name, const std::string& where) {
+  if (name.empty()) return 0;
+  for (std::size_t i = 0; i < hand.preshapes.size(); ++i)
+    if (hand.preshapes[i].name == name) return static_cast<int>(i);
+  throw Error(where, "hand '" + hand.name + "' has no preshape '" + name + "'");
+}
 
 void applyPreshape(const HandSpec& hand, int preshape, Eigen::VectorXd& q_full) {
   for (const auto& [qi, v] : hand.preshapes.at(preshape).values) q_full[qi] = v;

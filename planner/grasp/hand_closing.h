@@ -42,6 +42,10 @@ struct HandClosingResult {
 HandClosingResult closeHand(CollisionWorld& world, const HandSpec& hand, const Eigen::VectorXd& q_full,
                             const HandClosingOptions& options = {});
 
+/// The index of the preshape `name` ("" = the hand's default, the first); throws Error naming
+/// `where` for an unknown name.
+int requirePreshape(const HandSpec& hand, const std::string& name, const std::string& where);
+
 /// Writes the hand's preshape (by index into hand.preshapes) into a full configuration.
 void applyPreshape(const HandSpec& hand, int preshape, Eigen::VectorXd& q_full);
 

@@ -7,16 +7,6 @@
 
 namespace graspsim {
 
-namespace {
-
-/// ε′ once per process, as in Grasp-RRT.
-OwsCache& sharedOwsCache() {
-  static OwsCache cache;
-  return cache;
-}
-
-}  // namespace
-
 BaselineContext::BaselineContext(std::shared_ptr<const Scene> s, const BaselineOptions& options, std::uint64_t seed_)
     : scene(std::move(s)),
       o(options),

@@ -11,11 +11,6 @@
 
 namespace graspsim {
 
-OwsCache& sharedOwsCache() {
-  static OwsCache cache;
-  return cache;
-}
-
 namespace {
 
 using Clock = std::chrono::steady_clock;
@@ -30,13 +25,6 @@ struct FoundGrasp {
   double found_at_s = 0.0;
 };
 
-int preshapeIndexOf(const HandSpec& hand, const std::string& preshape) {
-  if (preshape.empty()) return 0;
-  for (std::size_t i = 0; i < hand.preshapes.size(); ++i)
-    if (hand.preshapes[i].name == preshape) return static_cast<int>(i);
-  throw Error("--preshape", "hand '" + hand.name + "' has no preshape '" + preshape + "'");
-}
-
 }  // namespace
 
 struct GraspRrt::Impl {
@@ -45,7 +33,7 @@ struct GraspRrt::Impl {
         o_(o),
         hand_(scene_->robot->requireHand(o.hand.empty() ? scene_->task.hands.front() : o.hand, "--hand")),
         group_(o.group.empty() ? scene_->groupForHand(hand_.name) : scene_->robot->requireGroup(o.group, "--group")),
-        preshape_(preshapeIndexOf(hand_, o.preshape)),
+        preshape_(requirePreshape(hand_, o.preshape, "--preshape")),
         world_(scene_),
         rng_(seed),
         tree_(group_.size()),

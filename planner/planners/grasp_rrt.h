@@ -108,9 +108,6 @@ class GraspRrt {
   std::unique_ptr<Impl> impl_;
 };
 
-/// The process-wide object wrench space cache the planners score with: ε′ depends only on the
-/// object mesh and the wrench parameters, so it is computed once per process (thread safe).
-OwsCache& sharedOwsCache();
 
 /// Plans a reach-and-grasp motion. Returns a Plan with status "success" or "timeout" (no
 /// accepted grasp within the budget). Throws Error for bad options (unknown hand, group,
