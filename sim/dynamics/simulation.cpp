@@ -40,16 +40,6 @@ Eigen::Isometry3d toEigen(const btTransform& T) {
   return X;
 }
 
-/// The joint's motion at value q (rotation about / translation along the axis, joint frame).
-Eigen::Isometry3d jointMotion(const Joint& j, double q) {
-  Eigen::Isometry3d M = Eigen::Isometry3d::Identity();
-  if (j.type == JointType::Revolute || j.type == JointType::Continuous)
-    M.linear() = Eigen::AngleAxisd(q, j.axis).toRotationMatrix();
-  else if (j.type == JointType::Prismatic)
-    M.translation() = q * j.axis;
-  return M;
-}
-
 /// A rigid group of model links that becomes one multibody link (or the base).
 struct RigidGroup {
   int root_link = -1;  ///< the link whose parent joint is free (or the model root)
@@ -207,8 +197,7 @@ struct Simulation::Impl {
         group_of_link[l] = static_cast<int>(groups.size());
         groups.push_back(std::move(g));
       } else {
-        const double q = joint.movable() ? q_initial[joint.q_index] : 0.0;
-        X_RL[l] = X_RL[p] * joint.X_PJ * jointMotion(joint, q);
+        X_RL[l] = X_RL[p] * jointTransform(joint, q_initial);
         group_of_link[l] = group_of_link[p];
         groups[group_of_link[l]].links.push_back({l, X_RL[l]});
       }

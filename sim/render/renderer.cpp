@@ -372,8 +372,9 @@ struct Renderer::Impl {
     glDisable(GL_CULL_FACE);
     if (samples) glEnable(GL_MULTISAMPLE);
     glUseProgram(program);
+    const Eigen::Isometry3d X_CW = viewTransform(camera);
     const Eigen::Matrix4f view_proj =
-        (projectionMatrix(camera, options.near_m, options.far_m) * viewTransform(camera).matrix()).cast<float>();
+        (projectionMatrix(camera, options.near_m, options.far_m) * X_CW.matrix()).cast<float>();
     glUniformMatrix4fv(u_view_proj, 1, GL_FALSE, view_proj.data());
     const Eigen::Vector3d view_dir = (camera.target - camera.position).normalized();
     glUniform3f(u_view_dir, float(view_dir.x()), float(view_dir.y()), float(view_dir.z()));
@@ -395,7 +396,6 @@ struct Renderer::Impl {
     };
     std::vector<Translucent> translucent;
     std::vector<Opaque> opaque;
-    const Eigen::Isometry3d X_CW = viewTransform(camera);
     auto sortSolid = [&](const Solid& s) {
       GpuMesh& g = meshFor(s.shape);
       const double z = (X_CW * (s.X_WS * g.centre_S)).z();

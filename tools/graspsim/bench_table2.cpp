@@ -20,6 +20,7 @@
 #include <numeric>
 
 #include "baseline_cli.h"
+#include "cli_util.h"
 #include "core/error.h"
 #include "ompl_log.h"
 #include "planners/grasp_rrt.h"
@@ -35,12 +36,6 @@ struct Row {
 
 double mean(const std::vector<double>& v) {
   return v.empty() ? NAN : std::accumulate(v.begin(), v.end(), 0.0) / v.size();
-}
-double median(std::vector<double> v) {
-  if (v.empty()) return NAN;
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 std::string ms(double s) {
   if (std::isnan(s)) return "-";

@@ -17,6 +17,9 @@ nlohmann::json toJson(const Eigen::VectorXd& v);
 nlohmann::json toJson(const Eigen::MatrixXd& m);  ///< rows of numbers
 nlohmann::json poseToJson(const Eigen::Isometry3d& X);  ///< position, quaternion_wxyz, matrix
 
+/// The median of v (NaN when empty).
+double median(std::vector<double> v);
+
 /// True if the path names a URDF (by extension) rather than a scene.
 bool looksLikeUrdf(const std::string& path);
 

@@ -20,6 +20,7 @@
 
 #include "bench_table2.h"
 #include "bimanual_cli.h"
+#include "cli_util.h"
 #include "commands.h"
 #include "core/error.h"
 #include "planners/grasp_rrt.h"
@@ -37,13 +38,6 @@ struct BenchOptions {
   double timeout = 10.0, min_quality = 0.0;
   BimanualCliOptions bimanual;
 };
-
-double median(std::vector<double> v) {
-  if (v.empty()) return NAN;
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
 
 std::string resolveScene(const std::string& s) {
   std::error_code ec;
