@@ -35,12 +35,19 @@ TEST(SimState, RoundTripIsExact) {
   Simulation sim(*scene, scene->robot->model);
   sim.setJointLimp(0);
   for (int k = 0; k < 200; ++k) ASSERT_EQ(sim.step(), SimStatus::Ok);
+  // What the simulation reports now, read before the snapshot is taken ...
+  const double time = sim.time();
+  const Eigen::VectorXd q = sim.jointPositions(), qdot = sim.jointVelocities();
+  const Eigen::Isometry3d X_WO = sim.objectPose();
   const SimState s = sim.saveState();
+  // ... comes back after the run has gone on and the snapshot is restored.
+  for (int k = 0; k < 50; ++k) ASSERT_EQ(sim.step(), SimStatus::Ok);
+  ASSERT_NE(sim.jointPositions(), q);
   sim.restoreState(s);
-  EXPECT_EQ(sim.time(), s.time);
-  EXPECT_EQ(sim.jointPositions(), s.q);
-  EXPECT_EQ(sim.jointVelocities(), s.qdot);
-  EXPECT_TRUE(sim.objectPose().isApprox(s.X_W_free[0], 1e-15));
+  EXPECT_EQ(sim.time(), time);
+  EXPECT_EQ(sim.jointPositions(), q);
+  EXPECT_EQ(sim.jointVelocities(), qdot);
+  EXPECT_TRUE(sim.objectPose().isApprox(X_WO, 1e-15));
   EXPECT_GT(std::abs(s.qdot[0]), 0.1);  // the pendulum is swinging: velocities are part of the state
 }
 

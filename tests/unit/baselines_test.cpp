@@ -148,9 +148,9 @@ TEST(RrtConnect, SolvesAFreeProblemWithValidEdges) {
   for (std::size_t i = 1; i < r.path.size(); ++i) EXPECT_TRUE(fine.isEdgeValid(r.path[i - 1], r.path[i])) << i;
 }
 
-TEST(RrtConnect, FailsWithinItsBudgetWhenTheGoalIsWalledIn) {
-  // A goal whose every neighbourhood edge collides cannot be reached: the hand deep in the
-  // table is an invalid goal, so use a budget-only check instead: no solution, budget honoured.
+TEST(RrtConnect, WithoutAGoalTreeItGrowsButNeverSolvesWithinItsBudget) {
+  // No goal root at all (what a search sees before IK-RRT has found a goal): the start tree
+  // grows, nothing connects, and the iteration count is what the caller ran.
   const auto scene = compareFree();
   CollisionWorld world(scene);
   const JointGroup& g = scene->groupForHand("right");
