@@ -13,6 +13,7 @@
 #include "planners/ik_rrt.h"
 #include "planners/stepwise_rrt.h"
 #include "scene/scene.h"
+#include "plan_contract.h"
 #include "test_util.h"
 
 namespace graspsim {
@@ -278,26 +279,12 @@ BaselineOptions baselineBudget() {
 }
 
 void expectValidPlan(const std::shared_ptr<const Scene>& scene, const Plan& plan) {
-  ASSERT_TRUE(plan.success());
-  ASSERT_EQ(plan.arms.size(), 1u);
+  test::expectSingleArmPlanContract(scene, plan);
+  if (::testing::Test::HasFatalFailure()) return;
+  // The grasp is the hand closed at the path's end.
   const PlanArm& arm = plan.arms[0];
   const JointGroup& g = scene->robot->requireGroup(arm.group, "t");
-  ASSERT_GE(arm.pruned_path.size(), 2u);
-  EXPECT_LT((arm.pruned_path.front() - g.gather(scene->q_start)).norm(), 1e-12);
-  EXPECT_LT((arm.pruned_path.back() - arm.path.back()).norm(), 1e-12) << "ends at the grasp";
   CollisionWorld world(scene);
-  world.setConfiguration(scene->q_start);
-  MotionValidator fine(world, g, 0.002);
-  for (std::size_t i = 0; i < arm.pruned_path.size(); ++i) {
-    EXPECT_TRUE(fine.isValid(arm.pruned_path[i])) << "waypoint " << i;
-    if (i > 0) {
-      EXPECT_TRUE(fine.isEdgeValid(arm.pruned_path[i - 1], arm.pruned_path[i])) << "edge " << i;
-    }
-  }
-  EXPECT_TRUE(plan.grasp.force_closure);
-  EXPECT_GE(plan.grasp.contacts.size(), 3u);
-  EXPECT_GT(plan.grasp.quality, 0.0);
-  // The grasp is the hand closed at the path's end.
   const HandSpec& hand = scene->robot->requireHand(arm.hand, "t");
   Eigen::VectorXd q = scene->q_start;
   applyPreshape(hand, 0, q);
