@@ -13,13 +13,12 @@
 #include <sstream>
 #include <string>
 
+#include "cli_helpers.h"
+
 namespace {
 
-struct CliResult {
-  int code = -1;
-  std::string out, err;
-  int errLines() const { return static_cast<int>(std::count(err.begin(), err.end(), '\n')); }
-};
+using CliResult = graspsim::e2e::CliRun;
+using graspsim::e2e::slurp;
 
 std::string src(const std::string& rel) {
   std::string quoted = "'";
@@ -28,34 +27,11 @@ std::string src(const std::string& rel) {
   return quoted;
 }
 
-std::string slurp(const std::filesystem::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+std::filesystem::path scratch() { return graspsim::e2e::scratchFor("graspsim_e2e_baselines"); }
 
-std::filesystem::path scratch() {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  auto dir = std::filesystem::temp_directory_path() / "graspsim_e2e_baselines" /
-             (std::string(info->test_suite_name()) + "." + info->name());
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
-}
-
+// From the repository: the table2 suite reads scenes/.
 CliResult graspsim(const std::filesystem::path& dir, const std::string& args) {
-  static int counter = 0;
-  const auto out = dir / ("out" + std::to_string(++counter)), err = dir / ("err" + std::to_string(counter));
-  // From the repository: the table2 suite reads scenes/.
-  const std::string cmd = "cd '" + std::string(GRASPSIM_SOURCE_DIR) + "' && " + std::string(GRASPSIM_EXE) + " " + args +
-                          " >'" + out.string() + "' 2>'" + err.string() + "'";
-  const int status = std::system(cmd.c_str());
-  CliResult r;
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = slurp(out);
-  r.err = slurp(err);
-  return r;
+  return graspsim::e2e::runGraspsim(args, dir, GRASPSIM_SOURCE_DIR);
 }
 
 TEST(BaselinesCli, Help) {

@@ -14,49 +14,21 @@
 #include <sstream>
 #include <string>
 
+#include "cli_helpers.h"
+
 namespace {
 
-struct CliRun {
-  int code = -1;
-  std::string out, err;
-  int errLines() const {
-    int n = 0;
-    for (char c : err) n += c == '\n';
-    return n;
-  }
-};
+using graspsim::e2e::CliRun;
+using graspsim::e2e::slurp;
 
 std::string src(const std::string& rel) { return std::string(GRASPSIM_SOURCE_DIR) + "/" + rel; }
 
-std::filesystem::path scratch() {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  auto dir = std::filesystem::temp_directory_path() / "graspsim_e2e" / (std::string(info->test_suite_name()) + "." + info->name());
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
-}
-
-std::string slurp(const std::filesystem::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+std::filesystem::path scratch() { return graspsim::e2e::scratchFor("graspsim_e2e"); }
 
 /// Runs `graspsim ARGS` (args already shell-quoted by the caller where needed).
 CliRun graspsim(const std::string& args) {
   // Per process: ctest runs each test in its own process, several at a time.
-  const auto dir = std::filesystem::temp_directory_path() / "graspsim_e2e" / ("run" + std::to_string(getpid()));
-  std::filesystem::create_directories(dir);
-  static int counter = 0;
-  const auto out = dir / ("out" + std::to_string(++counter)), err = dir / ("err" + std::to_string(counter));
-  const std::string cmd = std::string(GRASPSIM_EXE) + " " + args + " >" + out.string() + " 2>" + err.string();
-  const int status = std::system(cmd.c_str());
-  CliRun r;
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = slurp(out);
-  r.err = slurp(err);
-  return r;
+  return graspsim::e2e::runGraspsim(args, std::filesystem::temp_directory_path() / "graspsim_e2e" / ("run" + std::to_string(getpid())));
 }
 
 std::string q(const std::string& s) { return "'" + s + "'"; }
