@@ -57,13 +57,8 @@ Eigen::Vector3d vec3(const json& j, const std::string& where) {
 }  // namespace
 
 std::vector<int> handSubtreeLinks(const RobotModel& model, const HandSpec& hand) {
-  std::vector<int> out, stack{hand.base_link};
-  while (!stack.empty()) {
-    const int l = stack.back();
-    stack.pop_back();
-    out.push_back(l);
-    for (int j : model.links[l].child_joints) stack.push_back(model.joints[j].child_link);
-  }
+  std::vector<int> out;
+  model.appendSubtree(hand.base_link, out);
   return out;
 }
 

@@ -9,11 +9,6 @@ namespace graspsim {
 
 namespace {
 
-void subtree(const RobotModel& m, int link, std::vector<int>& out) {
-  out.push_back(link);
-  for (int j : m.links[link].child_joints) subtree(m, m.joints[j].child_link, out);
-}
-
 struct JointState {
   FingerJoint spec;
   std::vector<int> moved_links;  // links this joint moves
@@ -49,7 +44,7 @@ HandClosingResult closeHand(CollisionWorld& world, const HandSpec& hand, const E
   // Per finger: its links; per joint: the links it moves and the links it must not enter.
   std::vector<std::vector<int>> finger_links(hand.fingers.size());
   for (std::size_t f = 0; f < hand.fingers.size(); ++f) {
-    for (const auto& fj : hand.fingers[f].joints) subtree(m, m.joints[fj.joint].child_link, finger_links[f]);
+    for (const auto& fj : hand.fingers[f].joints) m.appendSubtree(m.joints[fj.joint].child_link, finger_links[f]);
     std::sort(finger_links[f].begin(), finger_links[f].end());
     finger_links[f].erase(std::unique(finger_links[f].begin(), finger_links[f].end()), finger_links[f].end());
   }
@@ -58,7 +53,7 @@ HandClosingResult closeHand(CollisionWorld& world, const HandSpec& hand, const E
     for (const auto& fj : hand.fingers[f].joints) {
       JointState js;
       js.spec = fj;
-      subtree(m, m.joints[fj.joint].child_link, js.moved_links);
+      m.appendSubtree(m.joints[fj.joint].child_link, js.moved_links);
       for (std::size_t g = 0; g < hand.fingers.size(); ++g)
         if (g != f) js.others.insert(js.others.end(), finger_links[g].begin(), finger_links[g].end());
       fingers[f].push_back(js);

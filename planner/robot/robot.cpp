@@ -62,12 +62,6 @@ int requireFrameField(const RobotModel& m, const YamlReader& field) {
   return f;
 }
 
-/// Links in the subtree below (and including) link l.
-void collectSubtree(const RobotModel& m, int l, std::vector<int>& out) {
-  out.push_back(l);
-  for (int j : m.links[l].child_joints) collectSubtree(m, m.joints[j].child_link, out);
-}
-
 HandSpec readHand(Robot& robot, const std::string& name, const YamlReader& h) {
   RobotModel& m = robot.model;
   h.allowKeys({"groups", "base_link", "tcp", "gcp", "approach", "static_links", "fingers", "contact_links", "contact_model", "patch_points", "preshapes"});
@@ -149,7 +143,7 @@ HandSpec readHand(Robot& robot, const std::string& name, const YamlReader& h) {
   // All hand links: the static ones, and everything a finger joint moves.
   for (int l : hand.static_links) hand.links.push_back(l);
   for (const auto& f : hand.fingers)
-    for (const auto& j : f.joints) collectSubtree(m, m.joints[j.joint].child_link, hand.links);
+    for (const auto& j : f.joints) m.appendSubtree(m.joints[j.joint].child_link, hand.links);
   std::sort(hand.links.begin(), hand.links.end());
   hand.links.erase(std::unique(hand.links.begin(), hand.links.end()), hand.links.end());
   return hand;

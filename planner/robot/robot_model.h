@@ -74,6 +74,11 @@ class RobotModel {
   int addFrame(const std::string& frame_name, int link, const Eigen::Isometry3d& X_LF, const std::string& where);
   /// True if joint j lies on the path from the root to link l.
   bool isAncestorJoint(int j, int l) const { return ancestor_[l][j]; }
+  /// Appends link l and every link below it (depth first, a parent before its children).
+  void appendSubtree(int l, std::vector<int>& out) const {
+    out.push_back(l);
+    for (int j : links[l].child_joints) appendSubtree(joints[j].child_link, out);
+  }
   /// Names of the movable joints in q order.
   std::vector<std::string> jointNames() const;
   /// Lower and upper limits in q order.
