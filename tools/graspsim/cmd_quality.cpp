@@ -127,9 +127,7 @@ int runQuality(const QualityArgs& args) {
   } else {
     double r = 0.0;
     if (!mesh.empty()) {
-      for (const auto& t : mesh.triangles) {
-        for (int k = 0; k < 3; ++k) r = std::max(r, (mesh.vertices[t[k]] - frame.com).norm());
-      }
+      r = objectLength(mesh, frame.com);
       if (!(r > 0.0)) throw Error(args.object, "degenerate mesh: every vertex is at the centre of mass");
     } else {
       for (const Contact& c : contacts) r = std::max(r, (c.p - frame.com).norm());
