@@ -3,12 +3,19 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <sstream>
 
 #include "core/error.h"
 #include "core/math.h"
 
 namespace graspsim::cli {
+
+void requireOutputDirectory(const std::string& file) {
+  const auto dir = std::filesystem::absolute(file).parent_path();
+  std::error_code ec;
+  if (!std::filesystem::is_directory(dir, ec)) throw Error(file, "the directory " + dir.string() + " does not exist");
+}
 
 double median(std::vector<double> v) {
   if (v.empty()) return NAN;

@@ -17,6 +17,10 @@ nlohmann::json toJson(const Eigen::VectorXd& v);
 nlohmann::json toJson(const Eigen::MatrixXd& m);  ///< rows of numbers
 nlohmann::json poseToJson(const Eigen::Isometry3d& X);  ///< position, quaternion_wxyz, matrix
 
+/// Throws Error naming `file` when the directory it would be written into does not exist
+/// (checked before long work, so that nothing computed is lost).
+void requireOutputDirectory(const std::string& file);
+
 /// The median of v (NaN when empty).
 double median(std::vector<double> v);
 

@@ -10,6 +10,7 @@
 #include <iostream>
 #include <memory>
 
+#include "cli_util.h"
 #include "commands.h"
 #include "core/error.h"
 #include "grasp/grasp_planner.h"
@@ -29,9 +30,7 @@ int runGrasps(const GraspsOptions& o) {
   if (o.planner.max_trials < 0) throw Error("--trials", "must be >= 0 (0: 200 per grasp wanted)");
   if (!(o.planner.timeout_s >= 0.0)) throw Error("--timeout", "must be >= 0 (0: none)");
   if (!(o.planner.evaluation.min_quality >= 0.0)) throw Error("--min-quality", "must be >= 0");
-  const auto dir = std::filesystem::absolute(o.out).parent_path();
-  std::error_code ec;
-  if (!std::filesystem::is_directory(dir, ec)) throw Error(o.out, "the directory " + dir.string() + " does not exist");
+  requireOutputDirectory(o.out);
   const auto scene = loadScene(o.scene);
   const GraspSet set = planGrasps(scene, o.planner, o.seed);
   saveGraspSet(set, o.out);

@@ -10,6 +10,7 @@
 #include <iostream>
 #include <memory>
 
+#include "cli_util.h"
 #include "baseline_cli.h"
 #include "bimanual_cli.h"
 #include "commands.h"
@@ -52,9 +53,7 @@ int runPlan(const PlanOptions& o) {
   const auto scene = loadScene(o.scene);
   if (!o.out.empty()) {
     // Fail before planning, not after: a plan that cannot be written is lost.
-    const auto dir = std::filesystem::absolute(o.out).parent_path();
-    std::error_code ec;
-    if (!std::filesystem::is_directory(dir, ec)) throw Error(o.out, "the directory " + dir.string() + " does not exist");
+    requireOutputDirectory(o.out);
   }
   const Plan plan = isBaselinePlanner(o.planner) ? planBaseline(o.planner, scene, baselineOptions(o.rrt, o.baseline), o.seed)
                     : useBimanualPlanner(o.planner, *scene, o.rrt.hand) ? planBimanual(scene, o.rrt, o.bimanual, o.seed)

@@ -8,6 +8,7 @@
 #include <iostream>
 #include <memory>
 
+#include "cli_util.h"
 #include "commands.h"
 #include "core/error.h"
 #include "motion/reachability.h"
@@ -23,9 +24,7 @@ struct ReachabilityArgs {
 };
 
 int runReachability(const ReachabilityArgs& a) {
-  const auto dir = std::filesystem::absolute(a.out).parent_path();
-  std::error_code ec;
-  if (!std::filesystem::is_directory(dir, ec)) throw Error(a.out, "the directory " + dir.string() + " does not exist");
+  requireOutputDirectory(a.out);
   const auto scene = loadScene(a.scene);
   const HandSpec& hand = scene->robot->requireHand(a.hand.empty() ? scene->task.hands.front() : a.hand, "--hand");
   const JointGroup& group =
