@@ -41,12 +41,11 @@ void writeSummary(const Scene& scene, const Plan& plan, const RunOptions& o, con
   std::vector<Overlay> overlays;
   if (!plan.search.empty()) overlays = {Overlay::Tree, Overlay::Approach, Overlay::Sphere};  // the bimanual planner records none
   if (grasp) overlays.insert(overlays.end(), {Overlay::Path, Overlay::Cones});
-  const Camera* cam = scene.findCamera(o.frames.camera);
-  if (!cam) throw Error("--camera", "scene '" + scene.name + "' has no camera '" + o.frames.camera + "'");
+  const Camera& cam = requireCamera(scene, o.frames.camera);
   const Eigen::VectorXd q =
       render::planConfiguration(scene, plan, grasp ? render::PlanState::Grasp : render::PlanState::Start, plan_file);
   render::Renderer renderer;
-  render::writePng(renderer.renderFrame(scene, q, scene.object.X_WO, *cam, render::planOverlays(scene, plan, overlays, plan_file)),
+  render::writePng(renderer.renderFrame(scene, q, scene.object.X_WO, cam, render::planOverlays(scene, plan, overlays, plan_file)),
                    o.summary);
   std::cout << "summary: " << (grasp ? "grasp" : "start") << " with the search overlays -> " << o.summary << '\n';
 }
@@ -102,10 +101,7 @@ void addRunCommand(CLI::App& root, int& exit_code) {
   sub->add_option("--iterations", o->iterations, "Planning iteration budget (0: unlimited)")->capture_default_str();
   sub->add_option("--min-quality", o->min_quality, "Minimum grasp quality")->capture_default_str();
   sub->add_option("--out", o->out, "Output directory")->capture_default_str();
-  sub->add_option("--frames", o->frames.dir, "Render the replay into DIR/frame_00000.png ...");
-  sub->add_option("--fps", o->frames.fps, "Frames per simulated second for --frames")->capture_default_str();
-  sub->add_option("--camera", o->frames.camera, "Scene camera for --frames and --summary")->capture_default_str();
-  sub->add_option("--video", o->frames.video, "Encode the frames as FILE.mp4 with ffmpeg (when installed)");
+  addFrameOptions(*sub, o->frames);
   sub->add_option("--summary", o->summary, "Render the plan with its search overlays into FILE.png");
   sub->callback([o, &exit_code] { exit_code = runRun(*o); });
 }

@@ -82,10 +82,7 @@ void addSimulateCommand(CLI::App& root, int& exit_code) {
                   "default: a quarter of each finger joint's URDF effort");
   sub->add_option("--hold", o->hold_time, "Hold time in s")->capture_default_str();
   sub->add_option("--preshape", o->preshape, "Hand preshape during the approach (default: the plan's, else the hand's first)");
-  sub->add_option("--frames", o->frames.dir, "Render the replay into DIR/frame_00000.png ...");
-  sub->add_option("--fps", o->frames.fps, "Frames per simulated second for --frames")->capture_default_str();
-  sub->add_option("--camera", o->frames.camera, "Scene camera for --frames")->capture_default_str();
-  sub->add_option("--video", o->frames.video, "Encode the frames as FILE.mp4 with ffmpeg (when installed)");
+  addFrameOptions(*sub, o->frames);
   sub->callback([o, &exit_code] { exit_code = runSimulate(*o); });
 }
 

@@ -11,14 +11,26 @@
 
 namespace graspsim::cli {
 
+void addFrameOptions(CLI::App& sub, FrameOutput& f) {
+  sub.add_option("--frames", f.dir, "Render the replay into DIR/frame_00000.png ...");
+  sub.add_option("--fps", f.fps, "Frames per simulated second for --frames")->capture_default_str();
+  sub.add_option("--camera", f.camera, "Scene camera for the pictures")->capture_default_str();
+  sub.add_option("--video", f.video, "Encode the frames as FILE.mp4 with ffmpeg (when installed)");
+}
+
+const Camera& requireCamera(const Scene& scene, const std::string& name) {
+  const Camera* cam = scene.findCamera(name);
+  if (!cam) throw Error("--camera", "scene '" + scene.name + "' has no camera '" + name + "'");
+  return *cam;
+}
+
 void checkFrameOutput(const FrameOutput& f) {
   if (!(f.fps > 0.0 && f.fps <= 240.0)) throw Error("--fps", "must lie in (0, 240]");
   if (!f.video.empty() && f.dir.empty()) throw Error("--video", "needs --frames DIR for the images");
 }
 
 void writeReplayFrames(const Scene& scene, const LiftVerdict& v, const FrameOutput& f, const std::string& command) {
-  const Camera* cam = scene.findCamera(f.camera);
-  if (!cam) throw Error("--camera", "scene '" + scene.name + "' has no camera '" + f.camera + "'");
+  const Camera& cam = requireCamera(scene, f.camera);
   std::filesystem::create_directories(f.dir);
   render::Renderer renderer;
   render::SceneStyle style;
@@ -31,7 +43,7 @@ void writeReplayFrames(const Scene& scene, const LiftVerdict& v, const FrameOutp
     render::DrawList list = render::describeScene(scene, v.frames[i].q, v.frames[i].X_WO, style);
     for (std::size_t b = 0, d = 0; b < scene.environment.size(); ++b)
       if (scene.environment[b].dynamic && d < v.frames[i].X_W_bodies.size()) list.solids[b].X_WS = v.frames[i].X_W_bodies[d++];
-    render::writePng(renderer.render(list, *cam), (std::filesystem::path(f.dir) / name).string());
+    render::writePng(renderer.render(list, cam), (std::filesystem::path(f.dir) / name).string());
   }
   std::fprintf(stderr, "wrote %zu frames to %s\n", v.frames.size(), f.dir.c_str());
   if (f.video.empty()) return;

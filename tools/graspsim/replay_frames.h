@@ -2,6 +2,7 @@
 // Writes a recorded lift-test replay as a PNG sequence (DIR/frame_00000.png ...) and, when
 // ffmpeg is installed, as a video. Shared by `graspsim simulate` and `graspsim run`.
 
+#include <CLI/CLI.hpp>
 #include <string>
 
 #include "dynamics/lift_test.h"
@@ -16,6 +17,10 @@ struct FrameOutput {
   double fps = 30.0;            ///< frames per simulated second (the recording interval is 1 / fps)
 };
 
+/// --frames, --fps, --camera, --video on a subcommand.
+void addFrameOptions(CLI::App& sub, FrameOutput& f);
+/// The scene camera `name`; throws Error naming --camera if the scene has none of that name.
+const Camera& requireCamera(const Scene& scene, const std::string& name);
 /// Throws Error naming the option for a bad fps or a video without frames.
 void checkFrameOutput(const FrameOutput& f);
 /// Renders verdict.frames (recorded with record_interval = 1 / fps). `command` names the
