@@ -282,14 +282,12 @@ GraspRrt::~GraspRrt() = default;
 bool GraspRrt::step() { return impl_->step(); }
 GraspingTrajectory GraspRrt::acceptedTrajectory() { return impl_->acceptedTrajectory(); }
 long GraspRrt::iterations() const { return impl_->iterations_; }
-bool GraspRrt::solved() const { return impl_->best_.node >= 0 && impl_->best_.score.accepted; }
 Plan GraspRrt::plan() { return impl_->plan(); }
 const HandSpec& GraspRrt::hand() const { return impl_->hand_; }
 const JointGroup& GraspRrt::group() const { return impl_->group_; }
 const std::string& GraspRrt::preshapeName() const { return impl_->hand_.preshapes[impl_->preshape_].name; }
 const Eigen::VectorXd& GraspRrt::startConfiguration() const { return impl_->q0_; }
 PlanStats GraspRrt::stats() const { return impl_->stats(); }
-const GraspEvaluator& GraspRrt::evaluator() const { return impl_->evaluator_; }
 
 Plan planGraspRrt(std::shared_ptr<const Scene> scene, const GraspRrtOptions& options, std::uint64_t seed) {
   GraspRrt search(std::move(scene), options, seed);

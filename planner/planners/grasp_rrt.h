@@ -88,8 +88,6 @@ class GraspRrt {
   GraspingTrajectory acceptedTrajectory();
 
   long iterations() const;
-  /// True once an accepted grasp has been found.
-  bool solved() const;
   /// The result so far: the best grasp found, its path pruned ("success"), or "timeout".
   Plan plan();
 
@@ -100,7 +98,6 @@ class GraspRrt {
   const Eigen::VectorXd& startConfiguration() const;
   /// Search figures so far (times, counts, nodes, collision checks, ApproachSphere counts).
   PlanStats stats() const;
-  const GraspEvaluator& evaluator() const;
 
   struct Impl;
 
