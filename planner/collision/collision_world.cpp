@@ -473,9 +473,26 @@ void CollisionWorld::setJointValue(int q_index, double value) {
 }
 
 void CollisionWorld::setConfiguration(const Eigen::VectorXd& q_full) {
-  if (q_full.size() != model().nq()) throw Error("configuration", "expected " + std::to_string(model().nq()) + " values");
+  const RobotModel& m = model();
+  if (q_full.size() != m.nq()) throw Error("configuration", "expected " + std::to_string(m.nq()) + " values");
+  if (!floating_links_.empty()) {
+    state_.q = q_full;
+    updatePoses();
+    return;
+  }
+  // Only the links below a changed joint move (a planning group's checks change one arm): the
+  // others keep poses computed from the same inputs, so the result is the full update's.
+  // Links come in topological order, so a parent is settled before its children.
+  moved_.assign(m.links.size(), 0);
+  for (std::size_t l = 1; l < m.links.size(); ++l) {
+    const Joint& j = m.joints[m.links[l].parent_joint];
+    const bool changed = j.q_index >= 0 && q_full[j.q_index] != state_.q[j.q_index];
+    if (!changed && !moved_[j.parent_link]) continue;
+    moved_[l] = 1;
+    state_.X_WL[l] = state_.X_WL[j.parent_link] * jointTransform(j, q_full);
+    if (impl_->links[l].has_geometry()) placeLink(static_cast<int>(l));
+  }
   state_.q = q_full;
-  updatePoses();
 }
 
 void CollisionWorld::setFloatingLinks(const std::vector<int>& links, const Eigen::Isometry3d& X_delta) {

@@ -136,6 +136,7 @@ class CollisionWorld {
   RobotState state_;
   long check_count_ = 0;
   std::vector<int> floating_links_;
+  std::vector<char> moved_;  // setConfiguration's scratch: links whose pose changes
   Eigen::Isometry3d floating_X_ = Eigen::Isometry3d::Identity();
   std::unique_ptr<Impl> impl_;
   void updatePoses();

@@ -113,6 +113,31 @@ TEST(CollisionWorld, SetJointValueMatchesAFullUpdate) {
   }
 }
 
+TEST(CollisionWorld, SetConfigurationUpdatesOnlyWhatMovedYetMatchesAFreshWorld) {
+  // setConfiguration recomputes only the links below changed joints; a world fed a sequence of
+  // configurations must end where a fresh world set once ends, bit for bit.
+  const auto scene = loadScene(sourcePath("scenes/sideboard_wok.yaml"));
+  const RobotModel& m = scene->robot->model;
+  CollisionWorld stepped(scene);
+  std::mt19937_64 rng(5);
+  Eigen::VectorXd q = scene->q_start;
+  for (int trial = 0; trial < 50; ++trial) {
+    // Change one arm, a single joint, or nothing, as the planners do.
+    const JointGroup& g = scene->groupForHand(trial % 2 ? "left" : "right");
+    const int changes = trial % 3 == 0 ? 0 : (trial % 3 == 1 ? 1 : g.size());
+    for (int c = 0; c < changes; ++c) {
+      const Joint& j = m.joints[g.joints[static_cast<std::size_t>(c)]];
+      q[j.q_index] = std::uniform_real_distribution<double>(j.lower, j.upper)(rng);
+    }
+    stepped.setConfiguration(q);
+    CollisionWorld fresh(scene);
+    fresh.setConfiguration(q);
+    for (std::size_t l = 0; l < m.links.size(); ++l)
+      ASSERT_TRUE(stepped.state().X_WL[l].matrix() == fresh.state().X_WL[l].matrix()) << "trial " << trial << " " << m.links[l].name;
+    EXPECT_EQ(stepped.check(q).valid, fresh.check(q).valid) << "trial " << trial;
+  }
+}
+
 TEST(CollisionWorld, SelfCollisionHonoursAllowedPairs) {
   // The stub's sphere (r 0.03, 0.15 m out along the stub's z) sits at
   // (0.1 + 0.15 sin t, 0, 0.15 cos t); at t = -pi + 0.6 that is (0.015, 0, -0.124), inside the
