@@ -1,5 +1,6 @@
 #include "motion/motion_validator.h"
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 
@@ -50,9 +51,14 @@ MotionValidator::MotionValidator(CollisionWorld& world, const JointGroup& group,
   for (int k = 0; k < group.size(); ++k) {
     for (std::size_t l = 0; l < m.links.size(); ++l)
       if (!corners_[l].empty() && m.isAncestorJoint(group.joints[k], static_cast<int>(l))) moved_links_[k].push_back(static_cast<int>(l));
+    swept_links_.insert(swept_links_.end(), moved_links_[k].begin(), moved_links_[k].end());
     for (int j = 0; j < group.size(); ++j)
       if (j != k && m.isAncestorJoint(group.joints[k], m.joints[group.joints[j]].child_link)) below_[k].push_back(j);
   }
+  std::sort(swept_links_.begin(), swept_links_.end());
+  swept_links_.erase(std::unique(swept_links_.begin(), swept_links_.end()), swept_links_.end());
+  world_corners_.resize(m.links.size());
+  for (int l : swept_links_) world_corners_[l].resize(corners_[l].size());
 }
 
 Eigen::VectorXd MotionValidator::fullConfiguration(const Eigen::VectorXd& q_group) const {
@@ -63,12 +69,12 @@ Eigen::VectorXd MotionValidator::fullConfiguration(const Eigen::VectorXd& q_grou
 
 bool MotionValidator::isValid(const Eigen::VectorXd& q_group) { return world_.check(fullConfiguration(q_group), subset_).valid; }
 
-double MotionValidator::displacementBound(const Eigen::VectorXd& q0, const Eigen::VectorXd& q1) const {
+double MotionValidator::pieceBound(const Eigen::VectorXd& q0, const Eigen::VectorXd& dq) const {
   const RobotModel& m = world_.model();
-  const Eigen::VectorXd dq = (q1 - q0).cwiseAbs();
-  RobotState s;
-  s.q = fullConfiguration(q0);
-  updateKinematics(m, world_.scene().X_WR, s);
+  state_.q = fullConfiguration(q0);
+  updateKinematics(m, world_.scene().X_WR, state_);
+  for (int l : swept_links_)
+    for (std::size_t c = 0; c < corners_[l].size(); ++c) world_corners_[l][c] = state_.X_WL[l] * corners_[l][c];
   double bound = 0.0;
   for (int k = 0; k < group_.size(); ++k) {
     if (dq[k] == 0.0) continue;
@@ -78,11 +84,11 @@ double MotionValidator::displacementBound(const Eigen::VectorXd& q0, const Eigen
       continue;
     }
     // rho_k(q0): farthest shape corner from the joint axis.
-    const Eigen::Isometry3d X_WJ = s.X_WL[j.parent_link] * j.X_PJ;
+    const Eigen::Isometry3d X_WJ = state_.X_WL[j.parent_link] * j.X_PJ;
     const Eigen::Vector3d o = X_WJ.translation(), a = X_WJ.linear() * j.axis;
     double rho = 0.0;
     for (int l : moved_links_[k])
-      for (const auto& c : corners_[l]) rho = std::max(rho, (s.X_WL[l] * c - o).cross(a).squaredNorm());
+      for (const auto& c : world_corners_[l]) rho = std::max(rho, (c - o).cross(a).squaredNorm());
     rho = std::sqrt(rho);
     // Growth of rho while the joints below move.
     for (int b : below_[k]) rho += (m.joints[group_.joints[b]].type == JointType::Prismatic ? 1.0 : radii_[b]) * dq[b];
@@ -91,8 +97,38 @@ double MotionValidator::displacementBound(const Eigen::VectorXd& q0, const Eigen
   return bound;
 }
 
+int MotionValidator::pieceCount(const Eigen::VectorXd& q0, const Eigen::VectorXd& q1) const {
+  // The cross terms of the whole edge, Q = sum_k |dq_k| sum_{j below k} R_j |dq_j|, shrink to Q/m
+  // over m pieces, and a piece costs one forward kinematics, a few checks' worth: m = sqrt(Q / (c r))
+  // minimises checks + c m.
+  const RobotModel& m = world_.model();
+  const Eigen::VectorXd dq = (q1 - q0).cwiseAbs();
+  double cross = 0.0;
+  for (int k = 0; k < group_.size(); ++k) {
+    if (m.joints[group_.joints[k]].type == JointType::Prismatic) continue;
+    for (int b : below_[k]) cross += dq[k] * dq[b] * (m.joints[group_.joints[b]].type == JointType::Prismatic ? 1.0 : radii_[b]);
+  }
+  const double pieces = std::ceil(std::sqrt(cross / (kPieceCost * resolution_)));
+  return static_cast<int>(std::clamp(pieces, 1.0, 1000.0));
+}
+
+double MotionValidator::displacementBound(const Eigen::VectorXd& q0, const Eigen::VectorXd& q1) const {
+  const int pieces = pieceCount(q0, q1);
+  const Eigen::VectorXd dq = (q1 - q0).cwiseAbs() / pieces;
+  double bound = 0.0;
+  for (int p = 0; p < pieces; ++p) bound += pieceBound(q0 + (q1 - q0) * (static_cast<double>(p) / pieces), dq);
+  return bound;
+}
+
 int MotionValidator::edgeChecks(const Eigen::VectorXd& q0, const Eigen::VectorXd& q1) const {
-  return std::max(1, static_cast<int>(std::ceil(displacementBound(q0, q1) / resolution_)));
+  // Evenly spaced checks, as many per piece as its worst piece needs.
+  const int pieces = pieceCount(q0, q1);
+  const Eigen::VectorXd dq = (q1 - q0).cwiseAbs() / pieces;
+  int per_piece = 1;
+  for (int p = 0; p < pieces; ++p)
+    per_piece = std::max(per_piece, static_cast<int>(std::ceil(
+        pieceBound(q0 + (q1 - q0) * (static_cast<double>(p) / pieces), dq) / resolution_)));
+  return pieces * per_piece;
 }
 
 bool MotionValidator::isEdgeValid(const Eigen::VectorXd& q0, const Eigen::VectorXd& q1) {

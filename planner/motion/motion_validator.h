@@ -12,6 +12,13 @@
 //   displacement <= sum_k |dq_k| (rho_k(q0) + sum_{j below k} R_j |dq_j|)   (revolute k),
 // plus |dq_k| for a prismatic k. Checking an edge at ceil(bound / resolution) evenly spaced
 // points keeps every step within the resolution.
+//
+// The cross terms grow with the square of the edge's length, so a long edge (a shortcut while
+// pruning) is bounded piece by piece: m pieces shrink the cross terms m-fold, each piece is
+// bounded from its own start configuration (where rho is exact), and the edge is checked at the
+// even spacing its worst piece needs; m balances the checks saved against one forward
+// kinematics per piece. For a 3 rad shortcut of ARMAR-III's arm this needs a
+// fraction of the checks one bound from q0 asks for.
 
 #include <Eigen/Core>
 #include <vector>
@@ -32,6 +39,8 @@ class MotionValidator {
   bool isEdgeValid(const Eigen::VectorXd& q0, const Eigen::VectorXd& q1);
   /// Upper bound of any robot point's displacement for the move q0 -> q1 (m).
   double displacementBound(const Eigen::VectorXd& q0, const Eigen::VectorXd& q1) const;
+  /// Cost of bounding one piece (a forward kinematics) in collision checks.
+  static constexpr double kPieceCost = 4.0;
   /// Points checked on an edge (excluding q0).
   int edgeChecks(const Eigen::VectorXd& q0, const Eigen::VectorXd& q1) const;
 
@@ -53,6 +62,13 @@ class MotionValidator {
   std::vector<std::vector<Eigen::Vector3d>> corners_;  // per link: shape bounding-box corners (link frame)
   Eigen::VectorXd base_;  // full configuration for the joints outside the group
   CheckSubset subset_;    // what the group's motion can change
+  std::vector<int> swept_links_;  // links any group joint moves
+  mutable RobotState state_;  // scratch for the bounds' forward kinematics
+  mutable std::vector<std::vector<Eigen::Vector3d>> world_corners_;  // per swept link, at the piece's start
+
+  /// The bound for the move q0 -> q0 + dq (dq: absolute joint steps).
+  double pieceBound(const Eigen::VectorXd& q0, const Eigen::VectorXd& dq) const;
+  int pieceCount(const Eigen::VectorXd& q0, const Eigen::VectorXd& q1) const;
 };
 
 /// The per-joint radii described above, for a group of `model`.

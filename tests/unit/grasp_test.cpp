@@ -3,7 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <map>
 #include <random>
 
 #include "collision/collision_world.h"
@@ -86,6 +88,52 @@ TEST(MotionValidator, SweptRadiusBoundsEveryLinkMotion) {
         }
       }
     EXPECT_LE(moved, v.displacementBound(q0, q0 + dq) + 1e-12);
+  }
+}
+
+TEST(MotionValidator, LongEdgesKeepEveryStepWithinTheResolution) {
+  // Shortcuts while pruning span radians; their edges are bounded piece by piece. Between two
+  // consecutive checked configurations no point of the robot may move more than the resolution.
+  const auto scene = loadScene(sourcePath("scenes/reference_can.yaml"));
+  CollisionWorld world(scene);
+  const JointGroup& g = scene->groupForHand("right");
+  const double resolution = 0.002;
+  MotionValidator v(world, g, resolution);
+  const RobotModel& m = scene->robot->model;
+  std::vector<std::pair<int, Eigen::Vector3d>> points;  // link, corner in the link frame
+  for (std::size_t l = 0; l < m.links.size(); ++l)
+    for (const auto& s : m.links[l].collision) {
+      const Eigen::AlignedBox3d box = s.shape.localBounds();
+      for (int c = 0; c < 8; ++c)
+        points.emplace_back(static_cast<int>(l), s.pose * box.corner(static_cast<Eigen::AlignedBox3d::CornerType>(c)));
+    }
+  auto pose = [&](const Eigen::VectorXd& q_group) {
+    RobotState s;
+    s.q = v.fullConfiguration(q_group);
+    updateKinematics(m, scene->X_WR, s);
+    return s;
+  };
+  std::mt19937_64 rng(4);
+  for (int trial = 0; trial < 12; ++trial) {
+    Eigen::VectorXd q0(g.size()), q1(g.size());
+    for (int k = 0; k < g.size(); ++k) {
+      const Joint& j = m.joints[g.joints[k]];
+      q0[k] = std::uniform_real_distribution<double>(j.lower, j.upper)(rng);
+      q1[k] = std::clamp(q0[k] + std::uniform_real_distribution<double>(-1.0, 1.0)(rng), j.lower, j.upper);
+    }
+    const int n = v.edgeChecks(q0, q1);
+    double worst = 0.0;
+    for (int k = 0; k < n; ++k) {
+      const RobotState a = pose(q0 + (q1 - q0) * (static_cast<double>(k) / n));
+      for (int sub = 1; sub <= 4; ++sub) {
+        const RobotState b = pose(q0 + (q1 - q0) * ((k + sub / 4.0) / n));
+        for (const auto& [l, p] : points) worst = std::max(worst, (b.X_WL[l] * p - a.X_WL[l] * p).norm());
+      }
+    }
+    EXPECT_LE(worst, resolution) << "trial " << trial << ": " << n << " checks";
+    // And the whole edge's motion is within the stated bound.
+    const RobotState a = pose(q0), b = pose(q1);
+    for (const auto& [l, p] : points) EXPECT_LE((b.X_WL[l] * p - a.X_WL[l] * p).norm(), v.displacementBound(q0, q1) + 1e-12);
   }
 }
 
@@ -270,6 +318,22 @@ TEST(PathPruning, KeepsEndsAndOnlyValidEdges) {
   EXPECT_LT(pruned.size(), path.size());
   EXPECT_LE(pathLength(pruned), pathLength(path));
   for (std::size_t i = 1; i < pruned.size(); ++i) EXPECT_TRUE(edge_valid(pruned[i - 1], pruned[i]));
+}
+
+TEST(PathPruning, NeverChecksAnInvalidShortcutTwice) {
+  // A zigzag whose every shortcut but the neighbours' crosses a wall: the random tries keep
+  // drawing the same few pairs, and each must be checked once at most.
+  std::vector<Eigen::VectorXd> path;
+  for (int k = 0; k <= 12; ++k) path.push_back(Eigen::Vector2d(0.1 * k, k % 2 ? 0.5 : 0.0));
+  std::map<std::pair<double, double>, int> calls;  // keyed by the end points' x
+  auto edge_valid = [&](const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
+    ++calls[{a.x(), b.x()}];
+    return std::abs(b.x() - a.x()) < 0.15;
+  };
+  std::mt19937_64 rng(3);
+  const auto pruned = prunePath(path, edge_valid, rng);
+  EXPECT_EQ(pruned.size(), path.size());
+  for (const auto& [ends, count] : calls) EXPECT_EQ(count, 1) << ends.first << " -> " << ends.second;
 }
 
 }  // namespace
