@@ -12,6 +12,8 @@
 
 #include "collision/collision_world.h"
 #include "core/error.h"
+#include "motion/motion_validator.h"
+#include "motion/path_pruning.h"
 #include "motion/simultaneous_motion.h"
 
 namespace graspsim {
@@ -75,8 +77,10 @@ struct StoredTrajectory {
 class PairFinder {
  public:
   PairFinder(std::shared_ptr<const Scene> scene, const std::array<const GraspRrt*, 2>& sides,
-             const BiGraspEvaluationOptions& evaluation, double resolution)
-      : sides_(sides), evaluator_(*scene, evaluation, sharedOwsCache()), world_(scene), resolution_(resolution) {
+             const BiGraspEvaluationOptions& evaluation, double resolution, double prune_resolution,
+             const PruningOptions& pruning)
+      : sides_(sides), evaluator_(*scene, evaluation, sharedOwsCache()), world_(scene), resolution_(resolution),
+        pruning_(pruning) {
     // Both hands in their preshapes, the arms at the start.
     q_base_ = scene->q_start;
     for (const GraspRrt* s : sides) {
@@ -85,6 +89,9 @@ class PairFinder {
     const CollisionReport start = world_.check(q_base_);
     if (!start.valid)
       throw Error(scene->source, "start configuration with both hands in their preshapes is invalid: " + start.describe());
+    // One arm moving, the other at the start: the side searches' own check of their paths.
+    for (int k = 0; k < 2; ++k)
+      pruners_[k] = std::make_unique<MotionValidator>(world_, sides[k]->group(), prune_resolution);
   }
 
   /// Stores a new trajectory of `side` and pairs it with the other side's; returns the pair
@@ -133,7 +140,7 @@ class PairFinder {
   /// No collision along both pruned paths moving together, nor with both hands closed at the end.
   bool armsClear(const std::array<std::size_t, 2>& pair) {
     std::vector<ArmMotion> arms;
-    for (int k = 0; k < 2; ++k) arms.push_back({&sides_[k]->group(), stored_[k][pair[k]].trajectory.pruned_path});
+    for (int k = 0; k < 2; ++k) arms.push_back({&sides_[k]->group(), prunedPath(k, pair[k])});
     if (!checkSimultaneousMotion(world_, q_base_, arms, resolution_).valid) return false;
     // The two-handed grasp: arms at their ends, both hands closed. The fingers touch the object
     // by construction (each side checked its own hand there); everything else is checked.
@@ -148,10 +155,25 @@ class PairFinder {
     return world_.check(q, filter).valid;
   }
 
+  /// Pruned on first use: only trajectories that pass BiGraspEvaluation with a partner need it.
+  const std::vector<Eigen::VectorXd>& prunedPath(int side, std::size_t i) {
+    GraspingTrajectory& t = stored_[side][i].trajectory;
+    if (t.pruned_path.empty()) {
+      std::mt19937_64 rng(t.prune_seed);
+      MotionValidator& v = *pruners_[side];
+      t.pruned_path = prunePath(t.path, [&v](const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
+        return v.isEdgeValid(a, b);
+      }, rng, pruning_);
+    }
+    return t.pruned_path;
+  }
+
   std::array<const GraspRrt*, 2> sides_;
   BiGraspEvaluator evaluator_;
   CollisionWorld world_;
   double resolution_;
+  PruningOptions pruning_;
+  std::array<std::unique_ptr<MotionValidator>, 2> pruners_;
   Eigen::VectorXd q_base_;
   std::array<std::vector<StoredTrajectory>, 2> stored_;
   BiGraspScore score_;
@@ -234,7 +256,8 @@ Plan planBimanualGraspRrt(std::shared_ptr<const Scene> scene, const BimanualGras
       if (a == b)
         throw Error("--group", "groups " + sides[0]->group().name + " and " + sides[1]->group().name +
                                    " share joints: the bimanual planner needs independent arms");
-  PairFinder finder(scene, {sides[0].get(), sides[1].get()}, evaluation, o.pair_resolution_m);
+  PairFinder finder(scene, {sides[0].get(), sides[1].get()}, evaluation, o.pair_resolution_m,
+                    o.side.solution_resolution_m, o.side.pruning);
 
   const auto t0 = Clock::now();
   std::optional<Clock::time_point> deadline;

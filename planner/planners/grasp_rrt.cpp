@@ -186,7 +186,7 @@ struct GraspRrt::Impl {
     if (!last_accepted_) throw Error("Grasp-RRT", "no accepted grasp yet");
     GraspingTrajectory t;
     t.path = tree_.pathTo(last_accepted_->node);
-    t.pruned_path = prune(t.path);
+    t.prune_seed = rng_();
     t.closing = last_accepted_->closing;
     t.score = last_accepted_->score;
     t.found_at_s = last_accepted_->found_at_s;

@@ -63,7 +63,8 @@ struct GraspRrtOptions {
 /// A grasping trajectory: the tree path from the start to a grasping pose, its pruned version
 /// (planning-group coordinates, start first) and the grasp there.
 struct GraspingTrajectory {
-  std::vector<Eigen::VectorXd> path, pruned_path;
+  std::vector<Eigen::VectorXd> path, pruned_path;  ///< pruned_path empty until someone prunes it
+  std::uint64_t prune_seed = 0;  ///< for pruning it later with the same result on every run
   HandClosingResult closing;  ///< full configuration with the fingers closed, and the contacts
   GraspScore score;           ///< contacts only (force_closure false, ε 0) under accept_by_contacts
   double found_at_s = 0.0;    ///< since the search's first iteration
@@ -83,8 +84,9 @@ class GraspRrt {
   /// One iteration: a random extension, or with probability p_grasp a grasp attempt. True when
   /// the iteration found an accepted grasp (then acceptedTrajectory() describes it).
   bool step();
-  /// The trajectory to the grasp accepted by the last successful step(), its path pruned
-  /// (with this search's random generator and collision world: call it on the search's thread).
+  /// The trajectory to the grasp accepted by the last successful step(), not yet pruned: pruning
+  /// costs more than the search step that found it (shortcuts checked at the solution
+  /// resolution), and the bimanual planner needs it only for the few trajectories that pair up.
   GraspingTrajectory acceptedTrajectory();
 
   long iterations() const;
