@@ -1,5 +1,6 @@
 #include "motion/path_pruning.h"
 
+#include <optional>
 #include <set>
 #include <utility>
 
@@ -11,8 +12,11 @@ double pathLength(const std::vector<Eigen::VectorXd>& path) {
   return len;
 }
 
-std::vector<Eigen::VectorXd> prunePath(const std::vector<Eigen::VectorXd>& input, const EdgeValidator& edge_valid,
-                                       std::mt19937_64& rng, const PruningOptions& options) {
+namespace {
+
+/// prunePath, returning the input indices of the points it keeps.
+std::vector<int> prunedIndices(const std::vector<Eigen::VectorXd>& input, const EdgeValidator& edge_valid,
+                               std::mt19937_64& rng, const PruningOptions& options) {
   std::vector<Eigen::VectorXd> path = input;
   // Each point keeps its input index, so a shortcut found invalid is never checked again: once
   // the path is short, most random tries draw the same few pairs, and a valid-looking edge can
@@ -48,6 +52,36 @@ std::vector<Eigen::VectorXd> prunePath(const std::vector<Eigen::VectorXd>& input
       if (i > 0) --i;
     } else {
       ++i;
+    }
+  }
+  return id;
+}
+
+}  // namespace
+
+std::vector<Eigen::VectorXd> prunePath(const std::vector<Eigen::VectorXd>& input, const EdgeValidator& edge_valid,
+                                       std::mt19937_64& rng, const PruningOptions& options) {
+  std::vector<Eigen::VectorXd> path;
+  for (int i : prunedIndices(input, edge_valid, rng, options)) path.push_back(input[static_cast<std::size_t>(i)]);
+  return path;
+}
+
+std::optional<std::vector<Eigen::VectorXd>> prunePathVerified(const std::vector<Eigen::VectorXd>& input,
+                                                              const EdgeValidator& coarse_valid,
+                                                              const EdgeValidator& fine_valid, std::mt19937_64& rng,
+                                                              const PruningOptions& options) {
+  const std::vector<int> kept = prunedIndices(input, coarse_valid, rng, options);
+  std::vector<Eigen::VectorXd> path{input[static_cast<std::size_t>(kept.front())]};
+  for (std::size_t k = 1; k < kept.size(); ++k) {
+    const auto a = static_cast<std::size_t>(kept[k - 1]), b = static_cast<std::size_t>(kept[k]);
+    if (b == a + 1 || !fine_valid(input[a], input[b])) {
+      // The input's own edges over this span (an input edge kept as it is, too).
+      for (std::size_t i = a + 1; i <= b; ++i) {
+        if (!fine_valid(input[i - 1], input[i])) return std::nullopt;
+        path.push_back(input[i]);
+      }
+    } else {
+      path.push_back(input[b]);
     }
   }
   return path;

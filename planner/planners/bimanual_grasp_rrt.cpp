@@ -71,14 +71,15 @@ class TrajectoryQueue {
 struct StoredTrajectory {
   GraspingTrajectory trajectory;
   HandGrasp grasp;
+  enum class Path { kUnchecked, kValid, kInvalid } path = Path::kUnchecked;  ///< at the solution resolution
 };
 
 /// Alg. 4's main loop state: the stored trajectories of both sides and the pair checks.
 class PairFinder {
  public:
   PairFinder(std::shared_ptr<const Scene> scene, const std::array<const GraspRrt*, 2>& sides,
-             const BiGraspEvaluationOptions& evaluation, double resolution, double prune_resolution,
-             const PruningOptions& pruning)
+             const BiGraspEvaluationOptions& evaluation, double resolution, double search_resolution,
+             double solution_resolution, const PruningOptions& pruning)
       : sides_(sides), evaluator_(*scene, evaluation, sharedOwsCache()), world_(scene), resolution_(resolution),
         pruning_(pruning) {
     // Both hands in their preshapes, the arms at the start.
@@ -90,8 +91,10 @@ class PairFinder {
     if (!start.valid)
       throw Error(scene->source, "start configuration with both hands in their preshapes is invalid: " + start.describe());
     // One arm moving, the other at the start: the side searches' own check of their paths.
-    for (int k = 0; k < 2; ++k)
-      pruners_[k] = std::make_unique<MotionValidator>(world_, sides[k]->group(), prune_resolution);
+    for (int k = 0; k < 2; ++k) {
+      coarse_[k] = std::make_unique<MotionValidator>(world_, sides[k]->group(), search_resolution);
+      fine_[k] = std::make_unique<MotionValidator>(world_, sides[k]->group(), solution_resolution);
+    }
   }
 
   /// Stores a new trajectory of `side` and pairs it with the other side's; returns the pair
@@ -104,6 +107,7 @@ class PairFinder {
     std::optional<std::array<std::size_t, 2>> found;
     const int other = 1 - side;
     for (std::size_t j = 0; j < stored_[other].size() && !found; ++j) {
+      if (stored_[other][j].path == StoredTrajectory::Path::kInvalid) continue;
       std::array<std::size_t, 2> pair;
       pair[side] = stored_[side].size() - 1;
       pair[other] = j;
@@ -111,6 +115,8 @@ class PairFinder {
       const BiGraspScore score = evaluator_.evaluate(stored_[0][pair[0]].grasp, stored_[1][pair[1]].grasp);
       extra_[std::string("pairs_") + toString(score.verdict)] += 1;
       if (!score.accepted()) continue;
+      if (!pathChecked(side, pair[side])) break;  // the new trajectory itself fails: pairs with nothing
+      if (!pathChecked(other, j)) continue;
       if (!armsClear(pair)) {
         extra_["pairs_arm_collision"] += 1;
         continue;
@@ -140,7 +146,7 @@ class PairFinder {
   /// No collision along both pruned paths moving together, nor with both hands closed at the end.
   bool armsClear(const std::array<std::size_t, 2>& pair) {
     std::vector<ArmMotion> arms;
-    for (int k = 0; k < 2; ++k) arms.push_back({&sides_[k]->group(), prunedPath(k, pair[k])});
+    for (int k = 0; k < 2; ++k) arms.push_back({&sides_[k]->group(), stored_[k][pair[k]].trajectory.pruned_path});
     if (!checkSimultaneousMotion(world_, q_base_, arms, resolution_).valid) return false;
     // The two-handed grasp: arms at their ends, both hands closed. The fingers touch the object
     // by construction (each side checked its own hand there); everything else is checked.
@@ -155,17 +161,26 @@ class PairFinder {
     return world_.check(q, filter).valid;
   }
 
-  /// Pruned on first use: only trajectories that pass BiGraspEvaluation with a partner need it.
-  const std::vector<Eigen::VectorXd>& prunedPath(int side, std::size_t i) {
-    GraspingTrajectory& t = stored_[side][i].trajectory;
-    if (t.pruned_path.empty()) {
+  /// The tree path pruned and checked at the solution resolution, on first use: that costs more
+  /// than the search step that found the trajectory, and only trajectories that pass
+  /// BiGraspEvaluation with a partner need it.
+  bool pathChecked(int side, std::size_t i) {
+    StoredTrajectory& st = stored_[side][i];
+    if (st.path == StoredTrajectory::Path::kUnchecked) {
+      GraspingTrajectory& t = st.trajectory;
+      MotionValidator &coarse = *coarse_[side], &fine = *fine_[side];
       std::mt19937_64 rng(t.prune_seed);
-      MotionValidator& v = *pruners_[side];
-      t.pruned_path = prunePath(t.path, [&v](const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
-        return v.isEdgeValid(a, b);
-      }, rng, pruning_);
+      auto pruned = prunePathVerified(
+          t.path, [&coarse](const Eigen::VectorXd& a, const Eigen::VectorXd& b) { return coarse.isEdgeValid(a, b); },
+          [&fine](const Eigen::VectorXd& a, const Eigen::VectorXd& b) { return fine.isEdgeValid(a, b); }, rng, pruning_);
+      st.path = pruned ? StoredTrajectory::Path::kValid : StoredTrajectory::Path::kInvalid;
+      if (pruned) {
+        t.pruned_path = std::move(*pruned);
+      } else {
+        extra_["trajectories_failing_solution_check"] += 1;
+      }
     }
-    return t.pruned_path;
+    return st.path == StoredTrajectory::Path::kValid;
   }
 
   std::array<const GraspRrt*, 2> sides_;
@@ -173,7 +188,7 @@ class PairFinder {
   CollisionWorld world_;
   double resolution_;
   PruningOptions pruning_;
-  std::array<std::unique_ptr<MotionValidator>, 2> pruners_;
+  std::array<std::unique_ptr<MotionValidator>, 2> coarse_, fine_;  // per side: search and solution resolution
   Eigen::VectorXd q_base_;
   std::array<std::vector<StoredTrajectory>, 2> stored_;
   BiGraspScore score_;
@@ -249,6 +264,7 @@ Plan planBimanualGraspRrt(std::shared_ptr<const Scene> scene, const BimanualGras
     so.evaluation.ows_samples = evaluation.ows_samples;
     so.evaluation.min_quality = 0.0;  // a hand alone need only be force closure, if anything
     so.accept_by_contacts = !evaluation.single_hand_force_closure;
+    so.check_solution_path = false;  // PairFinder checks the few trajectories that pair up
     sides[static_cast<std::size_t>(k)] = std::make_unique<GraspRrt>(scene, so, seeder());
   }
   for (int a : sides[0]->group().q_indices)
@@ -257,7 +273,7 @@ Plan planBimanualGraspRrt(std::shared_ptr<const Scene> scene, const BimanualGras
         throw Error("--group", "groups " + sides[0]->group().name + " and " + sides[1]->group().name +
                                    " share joints: the bimanual planner needs independent arms");
   PairFinder finder(scene, {sides[0].get(), sides[1].get()}, evaluation, o.pair_resolution_m,
-                    o.side.solution_resolution_m, o.side.pruning);
+                    o.side.edge_resolution_m, o.side.solution_resolution_m, o.side.pruning);
 
   const auto t0 = Clock::now();
   std::optional<Clock::time_point> deadline;

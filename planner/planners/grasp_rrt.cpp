@@ -140,7 +140,7 @@ struct GraspRrt::Impl {
     if (o_.accept_by_contacts) {
       // The wrench space is the pair's business: count the contacts only.
       g.score.contacts = contacts;
-      g.score.accepted = contacts >= o_.evaluation.min_contacts && pathPassesSolutionCheck(node);
+      g.score.accepted = contacts >= o_.evaluation.min_contacts && (!o_.check_solution_path || pathPassesSolutionCheck(node));
       if (!g.score.accepted) return false;
       stats_.extra["accepted_grasps"] += 1;
       last_accepted_ = g;
@@ -149,7 +149,7 @@ struct GraspRrt::Impl {
     }
     g.score = evaluator_.score(g.closing.contacts);
     if (!g.score.force_closure) return false;
-    if (g.score.accepted && !pathPassesSolutionCheck(node)) g.score.accepted = false;
+    if (g.score.accepted && o_.check_solution_path && !pathPassesSolutionCheck(node)) g.score.accepted = false;
     stats_.extra["force_closure_grasps"] += 1;
     if (g.score.accepted) {
       stats_.extra["accepted_grasps"] += 1;
@@ -175,11 +175,16 @@ struct GraspRrt::Impl {
     return true;
   }
 
+  /// Shortcuts found at the search resolution, the result checked at the solution's (the tree
+  /// path passed it when the grasp was accepted, so a shortcut that fails falls back to it).
   std::vector<Eigen::VectorXd> prune(const std::vector<Eigen::VectorXd>& path) {
     std::mt19937_64 prune_rng(rng_());
-    return prunePath(path, [this](const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
-      return solution_validator_->isEdgeValid(a, b);
-    }, prune_rng, o_.pruning);
+    auto pruned = prunePathVerified(
+        path, [this](const Eigen::VectorXd& a, const Eigen::VectorXd& b) { return validator_->isEdgeValid(a, b); },
+        [this](const Eigen::VectorXd& a, const Eigen::VectorXd& b) { return solution_validator_->isEdgeValid(a, b); },
+        prune_rng, o_.pruning);
+    if (!pruned) throw Error("Grasp-RRT", "an accepted path fails its own solution check");  // a bug, not bad input
+    return *pruned;
   }
 
   GraspingTrajectory acceptedTrajectory() {

@@ -46,6 +46,9 @@ struct GraspRrtOptions {
   /// tree path fails is not accepted, and pruning keeps only shortcuts that pass it. Near the
   /// object a hand passes millimetres from it, closer than the search resolution can tell.
   double solution_resolution_m = 0.002;
+  /// false: accept a grasp without that check (the bimanual planner checks only the trajectories
+  /// that pair up; acceptedTrajectory() then may fail it).
+  bool check_solution_path = true;
   double extend_step = 0.1;          ///< rad: spacing of intermediate tree nodes on an extension
   double max_extend = 1.0;           ///< rad: longest extension toward one sample
   double sphere_radius = 0.6;        ///< m: nodes whose GCP lies within this of the object join the ApproachSphere

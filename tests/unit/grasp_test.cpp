@@ -320,6 +320,30 @@ TEST(PathPruning, KeepsEndsAndOnlyValidEdges) {
   for (std::size_t i = 1; i < pruned.size(); ++i) EXPECT_TRUE(edge_valid(pruned[i - 1], pruned[i]));
 }
 
+TEST(PathPruning, VerifiedPruningPassesTheFineCheckOrFallsBackToTheInput) {
+  // The coarse check misses a thin wall at x = 0.5 (it samples only the ends); the fine one sees
+  // it. Shortcuts across the wall must be replaced by the input's own points.
+  auto crosses_wall = [](const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
+    return (a.x() - 0.5) * (b.x() - 0.5) < 0.0 && std::max(a.y(), b.y()) < 0.8;
+  };
+  auto coarse = [](const Eigen::VectorXd&, const Eigen::VectorXd&) { return true; };
+  auto fine = [&](const Eigen::VectorXd& a, const Eigen::VectorXd& b) { return !crosses_wall(a, b); };
+  std::vector<Eigen::VectorXd> path;  // up the left side, over the wall's top, down the right
+  for (int k = 0; k <= 9; ++k) path.push_back(Eigen::Vector2d(0.1, 0.1 * k));
+  for (int k = 1; k <= 8; ++k) path.push_back(Eigen::Vector2d(0.1 + 0.1 * k, 0.9));
+  for (int k = 1; k <= 9; ++k) path.push_back(Eigen::Vector2d(0.9, 0.9 - 0.1 * k));
+  std::mt19937_64 rng(2);
+  const auto pruned = prunePathVerified(path, coarse, fine, rng);
+  ASSERT_TRUE(pruned.has_value());
+  EXPECT_TRUE(pruned->front().isApprox(path.front()));
+  EXPECT_TRUE(pruned->back().isApprox(path.back()));
+  for (std::size_t i = 1; i < pruned->size(); ++i) EXPECT_TRUE(fine((*pruned)[i - 1], (*pruned)[i])) << i;
+  // An input edge that fails the fine check: no path.
+  std::vector<Eigen::VectorXd> bad{Eigen::Vector2d(0.1, 0.1), Eigen::Vector2d(0.9, 0.1)};
+  std::mt19937_64 rng2(2);
+  EXPECT_FALSE(prunePathVerified(bad, coarse, fine, rng2).has_value());
+}
+
 TEST(PathPruning, NeverChecksAnInvalidShortcutTwice) {
   // A zigzag whose every shortcut but the neighbours' crosses a wall: the random tries keep
   // drawing the same few pairs, and each must be checked once at most.
