@@ -139,6 +139,8 @@ TEST(BaselinesCli, BadInputIsOneLineAndExitTwo) {
       {"bench --suite nope", "--suite"},
       {"bench --suite table2 --scene compare_free", "--scene"},
       {"bench --scene compare_free --ompl-log x.log", "--ompl-log"},
+      {"bench --scene compare_free --grasp-probability 0", "--grasp-probability"},
+      {"bench --suite table2 --grasp-probability 1.5", "--grasp-probability"},
   };
   for (const auto& c : cases) {
     const CliResult r = graspsim(dir, c.args);

@@ -92,6 +92,7 @@ int runTable2Suite(const Table2Options& o) {
         if (planner == "grasp-rrt") {
           GraspRrtOptions g;
           g.timeout_s = o.timeout;
+          g.grasp_probability = o.grasp_probability;
           plan = planGraspRrt(scene, g, seed);
         } else {
           GraspRrtOptions common;
@@ -145,7 +146,8 @@ int runTable2Suite(const Table2Options& o) {
   if (ompl) ompl->write(std::chrono::duration<double>(std::chrono::steady_clock::now() - t_suite).count());
 
   std::cout << "Table II: RRT (stepwise), IK-RRT and Grasp-RRT, " << o.runs << " runs each, seeds " << o.seed << ".."
-            << o.seed + o.runs - 1 << ", time-out " << o.timeout << " s per query; means over the solved runs\n";
+            << o.seed + o.runs - 1 << ", time-out " << o.timeout << " s per query, Grasp-RRT grasp probability "
+            << o.grasp_probability << "; means over the solved runs\n";
   std::cout << "reachability map (built once, not in the rows): group " << group.name << ", " << map->samples()
             << " samples, " << map->filledBins() << "/" << map->totalBins() << " bins, " << ms(map->buildTime())
             << "\n\n";

@@ -12,6 +12,7 @@ struct Table2Options {
   std::string out;        ///< JSON lines, one per run
   std::string ompl_log;   ///< OMPL benchmark log (ompl_benchmark_statistics.py, Planner Arena)
   long reachability_samples = 1000000;
+  double grasp_probability = 0.1;  ///< Grasp-RRT's p_grasp (the baselines have none)
   std::string scenes_dir = "scenes";
 };
 

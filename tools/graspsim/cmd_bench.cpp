@@ -35,7 +35,7 @@ struct BenchOptions {
   bool timeout_given = false;
   int runs = 50;
   unsigned long long seed = 1;
-  double timeout = 10.0, min_quality = 0.0;
+  double timeout = 10.0, min_quality = 0.0, grasp_probability = 0.1;
   BimanualCliOptions bimanual;
 };
 
@@ -48,12 +48,21 @@ std::string resolveScene(const std::string& s) {
 }
 
 int runBench(const BenchOptions& o) {
+  if (!(o.grasp_probability > 0.0 && o.grasp_probability <= 1.0)) throw Error("--grasp-probability", "must be in (0, 1]");
   if (!o.suite.empty()) {
     if (o.suite != "table2") throw Error("--suite", "unknown suite '" + o.suite + "' (available: table2)");
     if (!o.scene.empty()) throw Error("--scene", "the table2 suite sets its own scenes");
     if (!o.hand.empty() || o.min_quality != 0.0) throw Error(o.hand.empty() ? "--min-quality" : "--hand", "the table2 suite sets its own");
     // The baselines plan 200 grasps per query on compare_obstacle (the paper: 9.6 s): 30 s unless told.
-    return runTable2Suite({o.runs, o.seed, o.timeout_given ? o.timeout : 30.0, o.out, o.ompl_log, o.reachability_samples});
+    Table2Options t;
+    t.runs = o.runs;
+    t.seed = o.seed;
+    t.timeout = o.timeout_given ? o.timeout : 30.0;
+    t.out = o.out;
+    t.ompl_log = o.ompl_log;
+    t.reachability_samples = o.reachability_samples;
+    t.grasp_probability = o.grasp_probability;
+    return runTable2Suite(t);
   }
   if (o.scene.empty()) throw Error("--scene", "give a scene (or --suite table2)");
   if (!o.ompl_log.empty()) throw Error("--ompl-log", "only with --suite table2");
@@ -70,6 +79,7 @@ int runBench(const BenchOptions& o) {
   rrt.hand = o.hand;
   rrt.timeout_s = o.timeout;
   rrt.evaluation.min_quality = o.min_quality;
+  rrt.grasp_probability = o.grasp_probability;
   const bool bimanual = useBimanualPlanner("grasp-rrt", *scene, o.hand);
   const bool tty = isatty(STDERR_FILENO);
   std::vector<double> total, t_rrt, t_app, t_score, n_app, n_score, quality;
@@ -108,7 +118,8 @@ int runBench(const BenchOptions& o) {
   std::cout << std::fixed << std::setprecision(3);
   std::cout << (bimanual ? "Bimanual Grasp-RRT on " : "Grasp-RRT on ") << scene->name << " (hand "
             << (bimanual ? std::string("both") : o.hand.empty() ? scene->task.hands.front() : o.hand)
-            << ", min quality " << o.min_quality << ", time-out " << o.timeout << " s, seeds " << o.seed << ".."
+            << ", min quality " << o.min_quality << ", grasp probability " << o.grasp_probability << ", time-out "
+            << o.timeout << " s, seeds " << o.seed << ".."
             << o.seed + o.runs - 1 << ")\n";
   if (bimanual) std::cout << bimanualSettings(*scene, o.bimanual) << '\n';
   std::cout << "solved " << solved << "/" << o.runs << "; medians over the solved runs:\n";
@@ -139,6 +150,8 @@ void addBenchCommand(CLI::App& root, int& exit_code) {
   CLI::Option* timeout = sub->add_option("--timeout", o->timeout, "Time-out per run (s; table2: 30 unless given)")->capture_default_str();
   sub->add_option("--min-quality", o->min_quality, "Minimum grasp quality (0: any force-closure grasp)")->capture_default_str();
   sub->add_option("--hand", o->hand, "Hand (default: the scene task's)");
+  sub->add_option("--grasp-probability", o->grasp_probability,
+                  "Grasp-RRT: probability of a grasp attempt per iteration (the authors' 0.1)")->capture_default_str();
   sub->add_option("--out", o->out, "Write one JSON object per run to this file");
   addBimanualOptions(*sub, o->bimanual);
   sub->callback([o, timeout, &exit_code] {
