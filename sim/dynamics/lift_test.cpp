@@ -257,6 +257,17 @@ LiftVerdict runLiftTest(const Scene& scene, const Plan& plan, const LiftTestOpti
   double t_approach = 0.0;
   for (const auto& p : paths) t_approach = std::max(t_approach, p.duration());
   commandFingers(&FingerCommand::open, &FingerCommand::open, 0.0, 0.0);
+  long still_steps = 0;
+  auto restWhenStill = [&]() {
+    if (!opt.rest_object || sim.objectResting()) return;
+    const Eigen::Matrix<double, 6, 1> V = sim.objectVelocity();
+    const bool still = V.head<3>().norm() < opt.rest_speed && V.tail<3>().norm() < opt.rest_angular_speed;
+    still_steps = still ? still_steps + 1 : 0;
+    if (still_steps >= opt.rest_steps) sim.restObject();  // false (and nothing) once it woke
+  };
+  // Contact-free approach: fewer solver iterations until a robot link touches anything.
+  bool reduced_iterations = opt.approach_iterations > 0 && opt.approach_iterations < opt.sim.solver_iterations;
+  if (reduced_iterations) sim.setSolverIterations(opt.approach_iterations);
   for (long k = 1; ok && k <= steps(t_approach); ++k) {
     const double t = k * dt;
     for (std::size_t i = 0; i < paths.size(); ++i) {
@@ -267,7 +278,15 @@ LiftVerdict runLiftTest(const Scene& scene, const Plan& plan, const LiftTestOpti
     }
     commandArm();
     ok = advance();
+    restWhenStill();
+    // 1 mm: about the farthest a link moves in one step, so the full count is back before the
+    // first touch.
+    if (reduced_iterations && sim.robotInContact(1e-3)) {
+      sim.setSolverIterations(opt.sim.solver_iterations);
+      reduced_iterations = false;
+    }
   }
+  if (reduced_iterations) sim.setSolverIterations(opt.sim.solver_iterations);
   qd_cmd.setZero();
   commandArm();
 
@@ -390,6 +409,7 @@ LiftVerdict runLiftTest(const Scene& scene, const Plan& plan, const LiftTestOpti
   v.rise_m = v.final_object_pose.translation().z() - z_obj_start;
   v.max_penetration_m = sim.stats().max_penetration;
   v.sim_time_s = sim.time();
+  v.object_rest_s = static_cast<double>(sim.stats().object_resting_steps) * dt;
   const bool rose = v.rise_m >= opt.min_rise_fraction * lift;
   const bool still = v.slip_m < opt.max_slip && v.rotation_deg < opt.max_rotation_deg;
   v.held = ok && rose && still;
@@ -416,6 +436,7 @@ std::string verdictToJson(const LiftVerdict& v, bool include_frames) {
   j["tracking_error_rad"] = v.tracking_error_rad;
   j["sim_time_s"] = v.sim_time_s;
   j["wall_time_s"] = v.wall_time_s;
+  j["object_rest_s"] = v.object_rest_s;
   j["reason"] = v.reason;
   j["status"] = v.status;
   j["grip_force_n"] = v.grip_force_n;

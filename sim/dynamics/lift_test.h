@@ -5,7 +5,18 @@
 // Phases (times in LiftVerdict::phases):
 //  1. approach — every arm tracks its plan's pruned path, retimed by retimePath within the
 //     joints' velocity limits (model: 1 rad/s) and `max_acceleration` (10 rad/s^2, the model
-//     facts); fingers hold the open preshape.
+//     facts); fingers hold the open preshape. Once the object has been still on its support
+//     for `rest_steps` steps (< `rest_speed`, < `rest_angular_speed`) it is put to rest
+//     (Simulation::restObject) until the first moving bounding box reaches it, which is before
+//     any finger touches it: the hand's approach of ~3 s costs no contact work for the object.
+//     A creeping object under those bounds would be frozen at most 0.1 mm/s * 3 s = 0.3 mm
+//     from where it would have crept, well inside the 2 mm the contact tests care about.
+//     While no robot link touches anything (the planned path is collision-free, so normally
+//     the whole approach) the solver runs `approach_iterations` (10) instead of 50: the notes'
+//     50 are for grasp contacts (hold slip 3.3 mm at 10, 0.14 mm at 50); with only the joint
+//     motors' rows the iterations set the tracking, measured 1.2 mrad at 10 against 1.0 at 50
+//     (the bound is 5 mrad, tracking_test.cpp). The first contact point of any link restores
+//     the 50 for the rest of the replay.
 //  2. close    — every finger joint's target moves from its open value to the planned closed
 //     value plus a squeeze margin (in its closing direction: `squeeze_margin` rad for a revolute
 //     finger joint, `squeeze_margin_prismatic` m for a prismatic one) at the joint's velocity
@@ -82,6 +93,13 @@ struct LiftTestOptions {
   std::string preshape;
   HandMutation mutation = HandMutation::None;
   int active_finger = 0;            ///< index into the hand's fingers, for OneFinger
+  bool rest_object = true;          ///< put the still object to rest during the approach (above)
+  double rest_speed = 1e-4;         ///< m/s of the object's centre of mass
+  double rest_angular_speed = 1e-3; ///< rad/s
+  int rest_steps = 100;             ///< consecutive still steps before it is put to rest
+  /// Solver iterations during the approach while no robot link touches anything (the full
+  /// SimOptions::solver_iterations otherwise; 0: always the full count). See the phase list.
+  int approach_iterations = 10;
   double record_interval = 0.0;     ///< s between recorded frames (0: none)
   /// Called after every step with the simulation and the phase name (diagnostics, rendering).
   std::function<void(const Simulation&, const std::string&)> observer;
@@ -114,6 +132,7 @@ struct LiftVerdict {
   int hand_contacts = 0;              ///< hand-object contact points after settling
   double sim_time_s = 0.0;
   double wall_time_s = 0.0;
+  double object_rest_s = 0.0;         ///< simulated time the object spent at rest (approach, rest_object)
   std::vector<std::pair<std::string, double>> phases;  ///< phase name -> start time (s)
   Eigen::Isometry3d final_object_pose = Eigen::Isometry3d::Identity();
   std::vector<LiftFrame> frames;

@@ -102,11 +102,15 @@ struct Simulation::Impl {
   SimStatus status = SimStatus::Ok;
   double time = 0.0;
   SimStats stats;
+  // restObject(): the object is out of the world while resting; it rests at most once.
+  bool object_resting = false, object_woke = false;
+  btVector3 rest_min, rest_max;  // its bounding box at rest, grown by rest_wake_distance
 
   ~Impl() {
     if (!world) return;
     for (auto& c : constraints) world->removeMultiBodyConstraint(c.get());
-    for (auto& b : free_bodies) world->removeRigidBody(b.get());
+    for (std::size_t i = 0; i < free_bodies.size(); ++i)
+      if (i > 0 || !object_resting) world->removeRigidBody(free_bodies[i].get());
     for (auto& s : statics) world->removeCollisionObject(s.get());
     for (auto& c : colliders) world->removeCollisionObject(c.get());
     if (multibody) world->removeMultiBody(multibody.get());
@@ -408,6 +412,31 @@ struct Simulation::Impl {
     free_bodies.push_back(std::move(body));
   }
 
+  /// True if a moving robot shape or a dynamic body has its bounding box within the grown
+  /// box of the resting object. Per collision shape of a link: a link's compound box (the hip's
+  /// carries the head and the other arm) would be near everything.
+  bool somethingNearRestingObject() const {
+    btVector3 lo, hi;
+    for (const auto& col : colliders) {
+      if (col->isStaticObject()) continue;  // the robot base does not move
+      const auto* compound = static_cast<const btCompoundShape*>(col->getCollisionShape());
+      for (int i = 0; i < compound->getNumChildShapes(); ++i) {
+        compound->getChildShape(i)->getAabb(col->getWorldTransform() * compound->getChildTransform(i), lo, hi);
+        if (TestAabbAgainstAabb2(lo, hi, rest_min, rest_max)) return true;
+      }
+    }
+    for (std::size_t i = 1; i < free_bodies.size(); ++i) {
+      free_bodies[i]->getAabb(lo, hi);
+      if (TestAabbAgainstAabb2(lo, hi, rest_min, rest_max)) return true;
+    }
+    return false;
+  }
+
+  void wakeObject() {
+    world->addRigidBody(free_bodies[0].get());
+    object_resting = false;
+  }
+
   double maxPenetration() const {
     double deepest = 0.0;
     const int n = dispatcher->getNumManifolds();
@@ -515,6 +544,14 @@ SimStatus Simulation::step() {
   s.world->stepSimulation(dt, 0, dt);
   s.time += dt;
   ++s.stats.steps;
+  // 2b. A resting object returns when something comes near (before the next step).
+  if (s.object_resting) {
+    ++s.stats.object_resting_steps;
+    if (s.somethingNearRestingObject()) {
+      s.wakeObject();
+      s.object_woke = true;
+    }
+  }
   // 3. Bad values become a status.
   if (!s.checkState()) return s.status;
   // 4. Record.
@@ -609,6 +646,42 @@ std::vector<ObjectContact> Simulation::objectContacts() const {
   return out;
 }
 
+bool Simulation::restObject() {
+  Impl& s = *impl_;
+  if (s.object_resting) return true;
+  if (s.object_woke) return false;
+  btRigidBody& obj = *s.free_bodies[0];
+  obj.getCollisionShape()->getAabb(obj.getWorldTransform(), s.rest_min, s.rest_max);
+  const btVector3 grow(s.options.rest_wake_distance, s.options.rest_wake_distance, s.options.rest_wake_distance);
+  s.rest_min -= grow;
+  s.rest_max += grow;
+  if (s.somethingNearRestingObject()) return false;
+  obj.setLinearVelocity(btVector3(0, 0, 0));
+  obj.setAngularVelocity(btVector3(0, 0, 0));
+  s.world->removeRigidBody(&obj);
+  s.object_resting = true;
+  return true;
+}
+
+bool Simulation::objectResting() const { return impl_->object_resting; }
+
+bool Simulation::robotInContact(double within) const {
+  const Impl& s = *impl_;
+  const int n = s.dispatcher->getNumManifolds();
+  for (int i = 0; i < n; ++i) {
+    const btPersistentManifold* mf = s.dispatcher->getManifoldByIndexInternal(i);
+    if (!s.child_links.count(mf->getBody0()) && !s.child_links.count(mf->getBody1())) continue;
+    for (int k = 0; k < mf->getNumContacts(); ++k)
+      if (mf->getContactPoint(k).getDistance() < within) return true;
+  }
+  return false;
+}
+
+void Simulation::setSolverIterations(int iterations) {
+  if (iterations < 1) throw Error("Simulation::setSolverIterations", "iterations must be positive");
+  impl_->world->getSolverInfo().m_numIterations = iterations;
+}
+
 void Simulation::setConfiguration(const Eigen::VectorXd& q_full) {
   Impl& s = *impl_;
   if (q_full.size() != s.model.nq()) throw Error("Simulation::setConfiguration", "expected " + std::to_string(s.model.nq()) + " values");
@@ -668,6 +741,7 @@ void Simulation::restoreState(const SimState& st) {
     b.setAngularVelocity(toBt(Eigen::Vector3d(st.V_W_free[i].tail<3>())));
   }
   for (int i = 0; i < s.dispatcher->getNumManifolds(); ++i) s.dispatcher->getManifoldByIndexInternal(i)->clearManifold();
+  if (s.object_resting) s.wakeObject();  // a restored state is not known to be at rest
   s.time = st.time;
   s.status = SimStatus::Ok;
 }

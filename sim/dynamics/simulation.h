@@ -19,7 +19,10 @@
 //    notes' 1 ms stays.
 //  * Double-precision Bullet (PkgConfig::BULLET64), damping 0 on the multibody (Bullet's
 //    default is 0.04), no deactivation (canSleep false, DISABLE_DEACTIVATION on every free
-//    body), restitution 0. No process-wide Bullet global is changed: two Simulations in one
+//    body), restitution 0. Bullet's own sleeping is not used: its islands join the object with
+//    any moving link whose compound's bounding box overlaps it (the hip link carries the head
+//    and the locked arm: its box reaches the drawer), and the static robot base wakes it too.
+//    restObject() is the explicit, geometric version (below). No process-wide Bullet global is changed: two Simulations in one
 //    process do not influence each other.
 //  * Links joined by fixed joints are merged into one rigid multibody link (masses, centres and
 //    inertias combined, then diagonalised); movable joints outside `SimOptions::active_joints`
@@ -66,11 +69,16 @@ namespace graspsim {
 
 struct SimOptions {
   double time_step = 1e-3;       ///< s, fixed (see the file comment)
-  int solver_iterations = 50;    ///< sequential-impulse iterations per step
+  int solver_iterations = 50;    ///< sequential-impulse iterations per step (setSolverIterations)
   double gravity = 9.81;         ///< m/s^2, along -z of the world
   double robot_friction = 1.0;   ///< μ of every robot link (product rule: contact μ = μ_other)
   double hull_margin = 5e-4;     ///< m, Bullet margin of object hulls (the hulls are shrunk by it first)
   double contact_patch_radius = 0.005;  ///< m, soft-finger patch radius a (patch hands; file comment)
+  /// m, restObject(): the object returns to the world when a moving shape's bounding box comes
+  /// this close to its own. Bullet makes contact points from 2 cm on (its contact breaking
+  /// threshold), so the object is back before any contact with it could form; a shape would
+  /// have to move 2 cm in one 1 ms step (20 m/s) to arrive unseen.
+  double rest_wake_distance = 0.02;
   double max_speed = 50.0;            ///< m/s of a free body; faster means the simulation blew up
   double max_angular_speed = 1000.0;  ///< rad/s (or m/s for prismatic joints) of a joint or a body's spin; a limp
                                       ///< finger whipping against its limit reaches ~60 rad/s, a blow-up 1e4+
@@ -116,6 +124,7 @@ struct SimStats {
   double max_penetration = 0.0;  ///< m, deepest contact of any pair seen in any step
   int object_pieces = 0;         ///< convex pieces of the object's compound shape
   int multibody_links = 0;       ///< links of the btMultiBody after merging and locking
+  long object_resting_steps = 0; ///< steps the object spent at rest (restObject)
 };
 
 class Simulation {
@@ -162,6 +171,24 @@ class Simulation {
   Eigen::Isometry3d bodyPose(int body_index) const;
   /// Contacts of the object with anything, after the last step.
   std::vector<ObjectContact> objectContacts() const;
+
+  /// Puts the target object to rest: its velocities become zero and it leaves the Bullet world,
+  /// so it keeps its pose and costs nothing (a cup on a drawer bottom is ~40 contact points and
+  /// as many convex-piece tests in every step). It comes back for good, with fresh contacts,
+  /// as soon as the bounding box of a moving robot shape (one collision shape of a link, not
+  /// the link's whole compound) or of a dynamic body comes within `rest_wake_distance` of its
+  /// own. For an object lying still on its support before anything reaches it (the lift test's
+  /// approach); the caller decides that it is still. Returns true if the object is at rest
+  /// after the call: false once it has woken (it never rests again) or while something is near.
+  /// While at rest objectContacts() is empty.
+  bool restObject();
+  /// True while the object is at rest (restObject, not yet woken).
+  bool objectResting() const;
+  /// True if a robot link has a contact point with anything closer than `within` (m; Bullet
+  /// also keeps points up to 2 cm apart, which touch nothing yet), after the last step.
+  bool robotInContact(double within = 0.0) const;
+  /// Sequential-impulse iterations from the next step on (SimOptions::solver_iterations at first).
+  void setSolverIterations(int iterations);
 
   /// Sets the configuration of the free joints and zeroes all joint velocities (teleport; meant
   /// for set-up, before contacts form).
