@@ -199,9 +199,15 @@ LiftVerdict runLiftTest(const Scene& scene, const Plan& plan, const LiftTestOpti
   };
   // Fingers at fraction s in [0, 1] of their way between two of their values, moving at rate
   // sdot (1/s).
+  // Limp fingers (OneFinger) go limp when the hand closes; during the approach they hold the
+  // open preshape like the others. Limp through the approach they swing with the arm's motion:
+  // on the spray bottle a limp thumb ended the 1.8 s approach anywhere from J0 = 1.6 rad to
+  // J1 = 3.07 rad (curled against its stop, where the index alone pinched the bottle against
+  // it), depending on sub-millimetre differences of the arm's path.
+  bool closing = false;
   auto commandFingers = [&](double FingerCommand::*from, double FingerCommand::*to, double s, double sdot) {
     for (const auto& c : fingers) {
-      if (c.limp) {
+      if (c.limp && closing) {
         sim.setJointLimp(c.q);
         continue;
       }
@@ -265,9 +271,8 @@ LiftVerdict runLiftTest(const Scene& scene, const Plan& plan, const LiftTestOpti
     still_steps = still ? still_steps + 1 : 0;
     if (still_steps >= opt.rest_steps) sim.restObject();  // false (and nothing) once it woke
   };
-  // Contact-free approach: fewer solver iterations until a robot link touches anything.
-  bool reduced_iterations = opt.approach_iterations > 0 && opt.approach_iterations < opt.sim.solver_iterations;
-  if (reduced_iterations) sim.setSolverIterations(opt.approach_iterations);
+  // Contact-free steps of the approach: fewer solver iterations (lift_test.h).
+  const bool reduce_iterations = opt.approach_iterations > 0 && opt.approach_iterations < opt.sim.solver_iterations;
   for (long k = 1; ok && k <= steps(t_approach); ++k) {
     const double t = k * dt;
     for (std::size_t i = 0; i < paths.size(); ++i) {
@@ -279,14 +284,12 @@ LiftVerdict runLiftTest(const Scene& scene, const Plan& plan, const LiftTestOpti
     commandArm();
     ok = advance();
     restWhenStill();
-    // 1 mm: about the farthest a link moves in one step, so the full count is back before the
-    // first touch.
-    if (reduced_iterations && sim.robotInContact(1e-3)) {
-      sim.setSolverIterations(opt.sim.solver_iterations);
-      reduced_iterations = false;
-    }
+    // The next step's count. 1 mm: about the farthest a link moves in one step, so the full
+    // count is back before the first touch.
+    if (reduce_iterations)
+      sim.setSolverIterations(sim.anyContact(1e-3) ? opt.sim.solver_iterations : opt.approach_iterations);
   }
-  if (reduced_iterations) sim.setSolverIterations(opt.sim.solver_iterations);
+  sim.setSolverIterations(opt.sim.solver_iterations);
   qd_cmd.setZero();
   commandArm();
 
@@ -295,6 +298,7 @@ LiftVerdict runLiftTest(const Scene& scene, const Plan& plan, const LiftTestOpti
   //    of the first finger pushing the object away), the slowest at its velocity limit; then on
   //    by the squeeze margin, where the stalled motors saturate at the grip torque. ------------
   beginPhase("close");
+  closing = true;
   track = false;  // the arm holds still; contact forces on the hand are not tracking error
   auto ramp = [&](double FingerCommand::*from, double FingerCommand::*to) {
     double t = 0.0;

@@ -11,12 +11,14 @@
 //     any finger touches it: the hand's approach of ~3 s costs no contact work for the object.
 //     A creeping object under those bounds would be frozen at most 0.1 mm/s * 3 s = 0.3 mm
 //     from where it would have crept, well inside the 2 mm the contact tests care about.
-//     While no robot link touches anything (the planned path is collision-free, so normally
-//     the whole approach) the solver runs `approach_iterations` (10) instead of 50: the notes'
-//     50 are for grasp contacts (hold slip 3.3 mm at 10, 0.14 mm at 50); with only the joint
-//     motors' rows the iterations set the tracking, measured 1.2 mrad at 10 against 1.0 at 50
-//     (the bound is 5 mrad, tracking_test.cpp). The first contact point of any link restores
-//     the 50 for the rest of the replay.
+//     In the steps of the approach without any contact point in the world (closer than 1 mm)
+//     — the object at rest and out of the world, the planned path collision-free — the solver
+//     runs `approach_iterations` (10) instead of 50: the notes' 50 are for contacts (grasp hold
+//     slip 3.3 mm at 10, 0.14 mm at 50), and with only the joints' rows the iterations set the
+//     tracking, measured 1.2 mrad at 10 against 1.0 at 50 on a drawer replay (the bound is
+//     5 mrad, tracking_test.cpp). Any contact (the object on its support before it rests or
+//     after it wakes, a link touching anything) gives the step the full 50; from the close on
+//     every step has them.
 //  2. close    — every finger joint's target moves from its open value to the planned closed
 //     value plus a squeeze margin (in its closing direction: `squeeze_margin` rad for a revolute
 //     finger joint, `squeeze_margin_prismatic` m for a prismatic one) at the joint's velocity
@@ -62,7 +64,8 @@ namespace graspsim {
 enum class HandMutation {
   None,       ///< the plan as it is
   Open,       ///< fingers stay at their open values
-  OneFinger,  ///< only finger `LiftTestOptions::active_finger` closes; the others are limp (no motor)
+  OneFinger,  ///< only finger `LiftTestOptions::active_finger` closes; the others hold the open
+              ///< preshape through the approach and are limp (no motor) from the close on
 };
 
 struct LiftTestOptions {
@@ -97,7 +100,7 @@ struct LiftTestOptions {
   double rest_speed = 1e-4;         ///< m/s of the object's centre of mass
   double rest_angular_speed = 1e-3; ///< rad/s
   int rest_steps = 100;             ///< consecutive still steps before it is put to rest
-  /// Solver iterations during the approach while no robot link touches anything (the full
+  /// Solver iterations in approach steps without any contact (the full
   /// SimOptions::solver_iterations otherwise; 0: always the full count). See the phase list.
   int approach_iterations = 10;
   double record_interval = 0.0;     ///< s between recorded frames (0: none)

@@ -665,12 +665,11 @@ bool Simulation::restObject() {
 
 bool Simulation::objectResting() const { return impl_->object_resting; }
 
-bool Simulation::robotInContact(double within) const {
+bool Simulation::anyContact(double within) const {
   const Impl& s = *impl_;
   const int n = s.dispatcher->getNumManifolds();
   for (int i = 0; i < n; ++i) {
     const btPersistentManifold* mf = s.dispatcher->getManifoldByIndexInternal(i);
-    if (!s.child_links.count(mf->getBody0()) && !s.child_links.count(mf->getBody1())) continue;
     for (int k = 0; k < mf->getNumContacts(); ++k)
       if (mf->getContactPoint(k).getDistance() < within) return true;
   }

@@ -184,9 +184,10 @@ class Simulation {
   bool restObject();
   /// True while the object is at rest (restObject, not yet woken).
   bool objectResting() const;
-  /// True if a robot link has a contact point with anything closer than `within` (m; Bullet
-  /// also keeps points up to 2 cm apart, which touch nothing yet), after the last step.
-  bool robotInContact(double within = 0.0) const;
+  /// True if any pair of bodies has a contact point closer than `within` (m; Bullet also keeps
+  /// points up to 2 cm apart, which touch nothing yet), after the last step. False means the
+  /// solver has only the joints' rows (motors, limits).
+  bool anyContact(double within = 0.0) const;
   /// Sequential-impulse iterations from the next step on (SimOptions::solver_iterations at first).
   void setSolverIterations(int iterations);
 

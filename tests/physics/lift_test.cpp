@@ -89,10 +89,15 @@ TEST(LiftTest, OpenHandDrops) {
   EXPECT_TRUE(v.drop_time_s.has_value());
 }
 
-// One finger closes, the others are limp (no motor: the stack notes found that a finger held
-// stiffly open can pinch the object against it). Index alone, and the thumb alone.
+// One finger closes, the others are limp from the close on (no motor: the stack notes found
+// that a finger held stiffly open can pinch the object against it). The thumb alone, and the
+// middle finger alone. Not the index alone: it pushes the bottle onto the thumb, which lies at
+// its open joint stop (J0 = J1 = 0, the preshape), and a stop opposes like a stiff finger —
+// measured: index 3.6 N, thumb 3.2 N, 2 * 0.6 * 3.4 N = 4.1 N of friction against the 3.1 N of
+// weight and lift, held. That case passed before only while the limp fingers swung through the
+// approach and the thumb happened to end away from the bottle (lift_test.cpp).
 TEST(LiftTest, OneFingerDrops) {
-  for (int finger : {0, 1}) {
+  for (int finger : {0, 2}) {
     LiftTestOptions o = shortHold();
     o.mutation = HandMutation::OneFinger;
     o.active_finger = finger;
