@@ -4,10 +4,11 @@
 // rejected with the file and field named.
 //
 // Plans: tests/physics/data/compare_free.plan.json was written by the Grasp-RRT planner
-// (`graspsim plan scenes/compare_free.yaml --seed 1`, raw path replaced by the pruned one). A
-// kitchen_drawer_cup plan is taken from $GRASPSIM_DRAWER_CUP_PLAN or
-// tests/physics/data/kitchen_drawer_cup.plan.json when one exists (the planner has not yet
-// found one within its budget; see the issue note), else that test is skipped.
+// (`graspsim plan scenes/compare_free.yaml --seed 1`, raw path replaced by the pruned one),
+// kitchen_drawer_cup.seed104.plan.json too (provenance next to it). A kitchen_drawer_cup plan
+// that holds is taken from $GRASPSIM_DRAWER_CUP_PLAN or tests/physics/data/kitchen_drawer_cup.plan.json
+// when one exists (none of the planner's drawer grasps tried holds: the .md next to the seed-104
+// plan), else that test is skipped.
 
 #include <gtest/gtest.h>
 
@@ -132,7 +133,32 @@ TEST(LiftTest, DrawerCupHookWithoutThumbDrops) {
   EXPECT_LT(v.max_penetration_m, 0.003);
 }
 
-// kitchen_drawer_cup: the issue's grasp, when a plan for it exists.
+// kitchen_drawer_cup, a real Grasp-RRT plan (seed 104, provenance and contact forces in
+// tests/physics/data/kitchen_drawer_cup.seed104.plan.md): three fingertips inside the cup on its
+// inner wall just below the rim and the pinky on the rim, no contact outside. The inner-wall
+// normals lie within 150 deg of each other, so no two contacts below the rim oppose; the squeeze
+// slides the fingers onto the rim's top face and presses the cup into the drawer (measured ~100 N
+// on the rim top against ~30 N on the wall). Lifted, nothing balances the wall contacts' push and
+// the cup must stay in the drawer: the simulator must not hold a grasp that is force closure only
+// in the planner's model of the rim edge.
+TEST(LiftTest, DrawerCupRimGraspDrops) {
+  const auto scene = loadScene(test::sourcePath("scenes/kitchen_drawer_cup.yaml"));
+  const Plan plan = loadPlan(test::sourcePath("tests/physics/data/kitchen_drawer_cup.seed104.plan.json"));
+  const LiftVerdict v = runLiftTest(*scene, plan, shortHold());
+  EXPECT_EQ(v.status, "ok");
+  EXPECT_FALSE(v.held) << v.reason;
+  EXPECT_LT(v.rise_m, 0.02);
+  EXPECT_LT(v.max_penetration_m, 0.003);
+  EXPECT_LT(v.tracking_error_rad, 0.005);
+  // The object rested during most of the approach (lift_test.h) and woke before the hand arrived.
+  EXPECT_GT(v.object_rest_s, 1.0);
+  EXPECT_GE(v.hand_contacts, 3);
+}
+
+// kitchen_drawer_cup: the issue's grasp, when a plan that holds exists. None of the planner's
+// drawer grasps tried so far holds robustly (seed104.plan.md: default options, --min-contacts 5,
+// --anytime 30, --min-quality 0.05, --preshape precision; seed 107 "holds" by chance, its
+// verdict flips with 0.1 N m of grip), so this skips unless $GRASPSIM_DRAWER_CUP_PLAN names one.
 TEST(LiftTest, DrawerCupPlannedGraspHolds) {
   std::string path = test::sourcePath("tests/physics/data/kitchen_drawer_cup.plan.json");
   if (const char* env = std::getenv("GRASPSIM_DRAWER_CUP_PLAN")) path = env;

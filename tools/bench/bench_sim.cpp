@@ -1,11 +1,14 @@
 // Benchmark: the grasp-and-lift test (approach, close, settle, lift 0.1 m, hold 3 s) in wall
 // time against simulated time. Counters: sim_s (simulated seconds), rtf (real-time factor =
-// simulated / wall; the target is >= 10), us_per_step. Plans come from the physics
-// suite's data: the drawer scene replays the grasp fixture's plan (the planner has no drawer
-// plan yet; the replay costs the same whether or not it holds), the spray bottle a
-// Grasp-RRT plan that holds, the wok a hand-made bimanual plan that holds (two arms and hands,
-// 14 + 20 joints free, a 198-piece object). Also the cost of one step with everything at rest.
-// Never asserts.
+// simulated / wall; the target is >= 10 for the drawer scene), us_per_step, held, and
+// rest_s (simulated seconds the object spent at rest before the hand reached it). Plans come
+// from the physics suite's data: the drawer scene replays a real Grasp-RRT plan (seed 104, a
+// rim grasp that drops; provenance next to it) and the grasp fixture's hook without a thumb,
+// which drops too (no drawer plan that holds exists yet: the cost differs from a held replay in
+// the hold phase, where the cup stands on the drawer bottom instead of hanging in the hand);
+// the spray bottle a Grasp-RRT plan that holds, the wok a hand-made
+// bimanual plan that holds (two arms and hands, 14 + 20 joints free, a 198-piece object).
+// Also the cost of one step with everything at rest. Never asserts.
 
 #include <benchmark/benchmark.h>
 
@@ -18,27 +21,43 @@ namespace {
 
 using namespace graspsim;
 
-void liftTest(benchmark::State& state, const char* scene_file, const char* plan_file, double dt) {
+/// approach_savings false: the object is simulated at rest and the approach runs the full
+/// solver iterations (lift_test.h), the replay as it was before those two savings.
+void liftTest(benchmark::State& state, const char* scene_file, const char* plan_file, double dt,
+              bool approach_savings = true) {
   const auto scene = loadScene(std::string(GRASPSIM_SOURCE_DIR) + "/" + scene_file);
   const Plan plan = loadPlan(std::string(GRASPSIM_SOURCE_DIR) + "/" + plan_file);
   LiftTestOptions o;
   o.sim.time_step = dt;
+  if (!approach_savings) {
+    o.rest_object = false;
+    o.approach_iterations = 0;
+  }
   double sim = 0.0, wall = 0.0;
   long steps = 0;
   bool held = false;
+  double rest = 0.0;
   for (auto _ : state) {
     const LiftVerdict v = runLiftTest(*scene, plan, o);
     sim += v.sim_time_s;
     wall += v.wall_time_s;
     steps += static_cast<long>(v.sim_time_s / dt + 0.5);
     held = v.held;
+    rest = v.object_rest_s;
   }
   state.counters["sim_s"] = sim / static_cast<double>(state.iterations());
   state.counters["rtf"] = sim / wall;
   state.counters["us_per_step"] = 1e6 * wall / static_cast<double>(steps);
   state.counters["held"] = held ? 1 : 0;
+  state.counters["rest_s"] = rest;
 }
 
+void BM_LiftTest_DrawerCupSeed104(benchmark::State& s) {
+  liftTest(s, "scenes/kitchen_drawer_cup.yaml", "tests/physics/data/kitchen_drawer_cup.seed104.plan.json", 1e-3);
+}
+void BM_LiftTest_DrawerCupSeed104_NoApproachSavings(benchmark::State& s) {
+  liftTest(s, "scenes/kitchen_drawer_cup.yaml", "tests/physics/data/kitchen_drawer_cup.seed104.plan.json", 1e-3, false);
+}
 void BM_LiftTest_DrawerCup(benchmark::State& s) {
   liftTest(s, "scenes/kitchen_drawer_cup.yaml", "tests/physics/data/kitchen_drawer_cup.no_thumb.plan.json", 1e-3);
 }
@@ -68,6 +87,8 @@ void BM_Step_DrawerAtRest(benchmark::State& state) {
 
 }  // namespace
 
+BENCHMARK(BM_LiftTest_DrawerCupSeed104)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK(BM_LiftTest_DrawerCupSeed104_NoApproachSavings)->Unit(benchmark::kSecond)->Iterations(1);
 BENCHMARK(BM_LiftTest_DrawerCup)->Unit(benchmark::kSecond)->Iterations(1);
 BENCHMARK(BM_LiftTest_SprayBottle)->Unit(benchmark::kSecond)->Iterations(1);
 BENCHMARK(BM_LiftTest_WokBimanual)->Unit(benchmark::kSecond)->Iterations(1);
