@@ -13,7 +13,10 @@
 //    links against 60-120 N m arm motors without stiffness trouble. No substeps.
 //    Cost: the solver is ~80 % of a replay (callgrind, drawer scene), most of it the joint
 //    motors' rows (20 free joints, 50 iterations; Bullet's motor row spans the multibody's
-//    velocities twice, as body A and as its own reaction body B). 2 ms steps halve the cost
+//    velocities twice, as body A and as its own reaction body B). Callgrind of the seed-104
+//    drawer replay with the lift test's approach savings: solver 76 % (iterations 50 %, their
+//    row setup 22 %, of which the motors' createConstraintRows 17 %), collision detection 18 %
+//    (compound pairs, GJK 13 %), the convex decomposition of the cup 2.4 %. 2 ms steps halve the cost
 //    and kept the lift tests' verdicts (spray bottle held, open, one finger, 20x heavier; wok
 //    held), with twice the tracking error (2 mrad) and ~1.5x the hold slip: not taken, the
 //    notes' 1 ms stays.
