@@ -199,9 +199,15 @@ LiftVerdict runLiftTest(const Scene& scene, const Plan& plan, const LiftTestOpti
   };
   // Fingers at fraction s in [0, 1] of their way between two of their values, moving at rate
   // sdot (1/s).
+  // Limp fingers (OneFinger) go limp when the hand closes; during the approach they hold the
+  // open preshape like the others. Limp through the approach they swing with the arm's motion:
+  // on the spray bottle a limp thumb ended the 1.8 s approach anywhere from J0 = 1.6 rad to
+  // J1 = 3.07 rad (curled against its stop, where the index alone pinched the bottle against
+  // it), depending on sub-millimetre differences of the arm's path.
+  bool closing = false;
   auto commandFingers = [&](double FingerCommand::*from, double FingerCommand::*to, double s, double sdot) {
     for (const auto& c : fingers) {
-      if (c.limp) {
+      if (c.limp && closing) {
         sim.setJointLimp(c.q);
         continue;
       }
@@ -257,6 +263,16 @@ LiftVerdict runLiftTest(const Scene& scene, const Plan& plan, const LiftTestOpti
   double t_approach = 0.0;
   for (const auto& p : paths) t_approach = std::max(t_approach, p.duration());
   commandFingers(&FingerCommand::open, &FingerCommand::open, 0.0, 0.0);
+  long still_steps = 0;
+  auto restWhenStill = [&]() {
+    if (!opt.rest_object || sim.objectResting()) return;
+    const Eigen::Matrix<double, 6, 1> V = sim.objectVelocity();
+    const bool still = V.head<3>().norm() < opt.rest_speed && V.tail<3>().norm() < opt.rest_angular_speed;
+    still_steps = still ? still_steps + 1 : 0;
+    if (still_steps >= opt.rest_steps) sim.restObject();  // false (and nothing) once it woke
+  };
+  // Contact-free steps of the approach: fewer solver iterations (lift_test.h).
+  const bool reduce_iterations = opt.approach_iterations > 0 && opt.approach_iterations < opt.sim.solver_iterations;
   for (long k = 1; ok && k <= steps(t_approach); ++k) {
     const double t = k * dt;
     for (std::size_t i = 0; i < paths.size(); ++i) {
@@ -267,7 +283,13 @@ LiftVerdict runLiftTest(const Scene& scene, const Plan& plan, const LiftTestOpti
     }
     commandArm();
     ok = advance();
+    restWhenStill();
+    // The next step's count. 1 mm: about the farthest a link moves in one step, so the full
+    // count is back before the first touch.
+    if (reduce_iterations)
+      sim.setSolverIterations(sim.anyContact(1e-3) ? opt.sim.solver_iterations : opt.approach_iterations);
   }
+  sim.setSolverIterations(opt.sim.solver_iterations);
   qd_cmd.setZero();
   commandArm();
 
@@ -276,6 +298,7 @@ LiftVerdict runLiftTest(const Scene& scene, const Plan& plan, const LiftTestOpti
   //    of the first finger pushing the object away), the slowest at its velocity limit; then on
   //    by the squeeze margin, where the stalled motors saturate at the grip torque. ------------
   beginPhase("close");
+  closing = true;
   track = false;  // the arm holds still; contact forces on the hand are not tracking error
   auto ramp = [&](double FingerCommand::*from, double FingerCommand::*to) {
     double t = 0.0;
@@ -390,6 +413,7 @@ LiftVerdict runLiftTest(const Scene& scene, const Plan& plan, const LiftTestOpti
   v.rise_m = v.final_object_pose.translation().z() - z_obj_start;
   v.max_penetration_m = sim.stats().max_penetration;
   v.sim_time_s = sim.time();
+  v.object_rest_s = static_cast<double>(sim.stats().object_resting_steps) * dt;
   const bool rose = v.rise_m >= opt.min_rise_fraction * lift;
   const bool still = v.slip_m < opt.max_slip && v.rotation_deg < opt.max_rotation_deg;
   v.held = ok && rose && still;
@@ -416,6 +440,7 @@ std::string verdictToJson(const LiftVerdict& v, bool include_frames) {
   j["tracking_error_rad"] = v.tracking_error_rad;
   j["sim_time_s"] = v.sim_time_s;
   j["wall_time_s"] = v.wall_time_s;
+  j["object_rest_s"] = v.object_rest_s;
   j["reason"] = v.reason;
   j["status"] = v.status;
   j["grip_force_n"] = v.grip_force_n;

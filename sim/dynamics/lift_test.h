@@ -5,7 +5,20 @@
 // Phases (times in LiftVerdict::phases):
 //  1. approach — every arm tracks its plan's pruned path, retimed by retimePath within the
 //     joints' velocity limits (model: 1 rad/s) and `max_acceleration` (10 rad/s^2, the model
-//     facts); fingers hold the open preshape.
+//     facts); fingers hold the open preshape. Once the object has been still on its support
+//     for `rest_steps` steps (< `rest_speed`, < `rest_angular_speed`) it is put to rest
+//     (Simulation::restObject) until the first moving bounding box reaches it, which is before
+//     any finger touches it: the hand's approach of ~3 s costs no contact work for the object.
+//     A creeping object under those bounds would be frozen at most 0.1 mm/s * 3 s = 0.3 mm
+//     from where it would have crept, well inside the 2 mm the contact tests care about.
+//     In the steps of the approach without any contact point in the world (closer than 1 mm)
+//     — the object at rest and out of the world, the planned path collision-free — the solver
+//     runs `approach_iterations` (10) instead of 50: the notes' 50 are for contacts (grasp hold
+//     slip 3.3 mm at 10, 0.14 mm at 50), and with only the joints' rows the iterations set the
+//     tracking, measured 1.2 mrad at 10 against 1.0 at 50 on a drawer replay (the bound is
+//     5 mrad, tracking_test.cpp). Any contact (the object on its support before it rests or
+//     after it wakes, a link touching anything) gives the step the full 50; from the close on
+//     every step has them.
 //  2. close    — every finger joint's target moves from its open value to the planned closed
 //     value plus a squeeze margin (in its closing direction: `squeeze_margin` rad for a revolute
 //     finger joint, `squeeze_margin_prismatic` m for a prismatic one) at the joint's velocity
@@ -51,7 +64,8 @@ namespace graspsim {
 enum class HandMutation {
   None,       ///< the plan as it is
   Open,       ///< fingers stay at their open values
-  OneFinger,  ///< only finger `LiftTestOptions::active_finger` closes; the others are limp (no motor)
+  OneFinger,  ///< only finger `LiftTestOptions::active_finger` closes; the others hold the open
+              ///< preshape through the approach and are limp (no motor) from the close on
 };
 
 struct LiftTestOptions {
@@ -82,6 +96,13 @@ struct LiftTestOptions {
   std::string preshape;
   HandMutation mutation = HandMutation::None;
   int active_finger = 0;            ///< index into the hand's fingers, for OneFinger
+  bool rest_object = true;          ///< put the still object to rest during the approach (above)
+  double rest_speed = 1e-4;         ///< m/s of the object's centre of mass
+  double rest_angular_speed = 1e-3; ///< rad/s
+  int rest_steps = 100;             ///< consecutive still steps before it is put to rest
+  /// Solver iterations in approach steps without any contact (the full
+  /// SimOptions::solver_iterations otherwise; 0: always the full count). See the phase list.
+  int approach_iterations = 10;
   double record_interval = 0.0;     ///< s between recorded frames (0: none)
   /// Called after every step with the simulation and the phase name (diagnostics, rendering).
   std::function<void(const Simulation&, const std::string&)> observer;
@@ -114,6 +135,7 @@ struct LiftVerdict {
   int hand_contacts = 0;              ///< hand-object contact points after settling
   double sim_time_s = 0.0;
   double wall_time_s = 0.0;
+  double object_rest_s = 0.0;         ///< simulated time the object spent at rest (approach, rest_object)
   std::vector<std::pair<std::string, double>> phases;  ///< phase name -> start time (s)
   Eigen::Isometry3d final_object_pose = Eigen::Isometry3d::Identity();
   std::vector<LiftFrame> frames;
