@@ -55,6 +55,9 @@ MotionValidator::MotionValidator(CollisionWorld& world, const JointGroup& group,
     for (int j = 0; j < group.size(); ++j)
       if (j != k && m.isAncestorJoint(group.joints[k], m.joints[group.joints[j]].child_link)) below_[k].push_back(j);
   }
+  growth_ = radii_;
+  for (int k = 0; k < group.size(); ++k)
+    if (m.joints[group.joints[k]].type == JointType::Prismatic) growth_[k] = 1.0;
   std::sort(swept_links_.begin(), swept_links_.end());
   swept_links_.erase(std::unique(swept_links_.begin(), swept_links_.end()), swept_links_.end());
   world_corners_.resize(m.links.size());
@@ -91,7 +94,7 @@ double MotionValidator::pieceBound(const Eigen::VectorXd& q0, const Eigen::Vecto
       for (const auto& c : world_corners_[l]) rho = std::max(rho, (c - o).cross(a).squaredNorm());
     rho = std::sqrt(rho);
     // Growth of rho while the joints below move.
-    for (int b : below_[k]) rho += (m.joints[group_.joints[b]].type == JointType::Prismatic ? 1.0 : radii_[b]) * dq[b];
+    for (int b : below_[k]) rho += growth_[b] * dq[b];
     bound += rho * dq[k];
   }
   return bound;
@@ -106,29 +109,32 @@ int MotionValidator::pieceCount(const Eigen::VectorXd& q0, const Eigen::VectorXd
   double cross = 0.0;
   for (int k = 0; k < group_.size(); ++k) {
     if (m.joints[group_.joints[k]].type == JointType::Prismatic) continue;
-    for (int b : below_[k]) cross += dq[k] * dq[b] * (m.joints[group_.joints[b]].type == JointType::Prismatic ? 1.0 : radii_[b]);
+    for (int b : below_[k]) cross += dq[k] * dq[b] * growth_[b];
   }
   const double pieces = std::ceil(std::sqrt(cross / (kPieceCost * resolution_)));
   return static_cast<int>(std::clamp(pieces, 1.0, 1000.0));
 }
 
+MotionValidator::PieceBounds MotionValidator::boundPieces(const Eigen::VectorXd& q0, const Eigen::VectorXd& q1) const {
+  PieceBounds b;
+  b.pieces = pieceCount(q0, q1);
+  const Eigen::VectorXd dq = (q1 - q0).cwiseAbs() / b.pieces;
+  for (int p = 0; p < b.pieces; ++p) {
+    const double piece = pieceBound(q0 + (q1 - q0) * (static_cast<double>(p) / b.pieces), dq);
+    b.sum += piece;
+    b.worst = std::max(b.worst, piece);
+  }
+  return b;
+}
+
 double MotionValidator::displacementBound(const Eigen::VectorXd& q0, const Eigen::VectorXd& q1) const {
-  const int pieces = pieceCount(q0, q1);
-  const Eigen::VectorXd dq = (q1 - q0).cwiseAbs() / pieces;
-  double bound = 0.0;
-  for (int p = 0; p < pieces; ++p) bound += pieceBound(q0 + (q1 - q0) * (static_cast<double>(p) / pieces), dq);
-  return bound;
+  return boundPieces(q0, q1).sum;
 }
 
 int MotionValidator::edgeChecks(const Eigen::VectorXd& q0, const Eigen::VectorXd& q1) const {
   // Evenly spaced checks, as many per piece as its worst piece needs.
-  const int pieces = pieceCount(q0, q1);
-  const Eigen::VectorXd dq = (q1 - q0).cwiseAbs() / pieces;
-  int per_piece = 1;
-  for (int p = 0; p < pieces; ++p)
-    per_piece = std::max(per_piece, static_cast<int>(std::ceil(
-        pieceBound(q0 + (q1 - q0) * (static_cast<double>(p) / pieces), dq) / resolution_)));
-  return pieces * per_piece;
+  const PieceBounds b = boundPieces(q0, q1);
+  return b.pieces * std::max(1, static_cast<int>(std::ceil(b.worst / resolution_)));
 }
 
 bool MotionValidator::isEdgeValid(const Eigen::VectorXd& q0, const Eigen::VectorXd& q1) {

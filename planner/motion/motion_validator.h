@@ -57,6 +57,7 @@ class MotionValidator {
   JointGroup group_;
   double resolution_;
   Eigen::VectorXd radii_;                        // R_k: configuration-independent swept radii
+  Eigen::VectorXd growth_;                       // per group joint: R_k, or 1 for a prismatic joint
   std::vector<std::vector<int>> moved_links_;    // per group joint: the links with geometry it moves
   std::vector<std::vector<int>> below_;          // per group joint: the group joints below it
   std::vector<std::vector<Eigen::Vector3d>> corners_;  // per link: shape bounding-box corners (link frame)
@@ -69,6 +70,11 @@ class MotionValidator {
   /// The bound for the move q0 -> q0 + dq (dq: absolute joint steps).
   double pieceBound(const Eigen::VectorXd& q0, const Eigen::VectorXd& dq) const;
   int pieceCount(const Eigen::VectorXd& q0, const Eigen::VectorXd& q1) const;
+  struct PieceBounds {
+    int pieces = 1;
+    double sum = 0.0, worst = 0.0;  ///< of the pieces' bounds (m)
+  };
+  PieceBounds boundPieces(const Eigen::VectorXd& q0, const Eigen::VectorXd& q1) const;
 };
 
 /// The per-joint radii described above, for a group of `model`.

@@ -17,36 +17,33 @@ namespace {
 /// prunePath, returning the input indices of the points it keeps.
 std::vector<int> prunedIndices(const std::vector<Eigen::VectorXd>& input, const EdgeValidator& edge_valid,
                                std::mt19937_64& rng, const PruningOptions& options) {
-  std::vector<Eigen::VectorXd> path = input;
-  // Each point keeps its input index, so a shortcut found invalid is never checked again: once
+  // The path as indices into the input, so a shortcut found invalid is never checked again: once
   // the path is short, most random tries draw the same few pairs, and a valid-looking edge can
   // cost hundreds of checks before its collision shows.
   std::vector<int> id(input.size());
   for (std::size_t k = 0; k < id.size(); ++k) id[k] = static_cast<int>(k);
+  auto at = [&](int k) -> const Eigen::VectorXd& { return input[static_cast<std::size_t>(id[static_cast<std::size_t>(k)])]; };
   std::set<std::pair<int, int>> invalid;
-  auto shortcutValid = [&](std::size_t i, std::size_t j) {
-    if (invalid.count({id[i], id[j]})) return false;
-    if (edge_valid(path[i], path[j])) return true;
-    invalid.insert({id[i], id[j]});
+  auto shortcutValid = [&](int i, int j) {
+    const std::pair<int, int> ends{id[static_cast<std::size_t>(i)], id[static_cast<std::size_t>(j)]};
+    if (invalid.count(ends)) return false;
+    if (edge_valid(at(i), at(j))) return true;
+    invalid.insert(ends);
     return false;
   };
-  auto erase = [&](std::size_t i, std::size_t j) {  // drops the points strictly between i and j
-    path.erase(path.begin() + static_cast<long>(i) + 1, path.begin() + static_cast<long>(j));
-    id.erase(id.begin() + static_cast<long>(i) + 1, id.begin() + static_cast<long>(j));
-  };
+  auto erase = [&](int i, int j) { id.erase(id.begin() + i + 1, id.begin() + j); };  // the points strictly between
   // 1. Random shortcuts: join path[i] and path[j] directly when that is shorter and valid.
-  for (int attempt = 0; attempt < options.shortcut_attempts && path.size() > 2; ++attempt) {
-    const int n = static_cast<int>(path.size());
+  for (int attempt = 0; attempt < options.shortcut_attempts && id.size() > 2; ++attempt) {
+    const int n = static_cast<int>(id.size());
     const int i = std::uniform_int_distribution<int>(0, n - 3)(rng);
     const int j = i + 2 + std::uniform_int_distribution<int>(0, std::min(options.max_window, n - 1 - i) - 2)(rng);
     double along = 0.0;
-    for (int k = i + 1; k <= j; ++k) along += (path[k] - path[k - 1]).norm();
-    if ((path[j] - path[i]).norm() >= 0.99 * along) continue;
-    if (!shortcutValid(i, j)) continue;
-    erase(i, j);
+    for (int k = i + 1; k <= j; ++k) along += (at(k) - at(k - 1)).norm();
+    if ((at(j) - at(i)).norm() >= 0.99 * along) continue;
+    if (shortcutValid(i, j)) erase(i, j);
   }
   // 2. Deterministic pass: drop every point whose neighbours see each other.
-  for (std::size_t i = 0; i + 2 < path.size();) {
+  for (int i = 0; i + 2 < static_cast<int>(id.size());) {
     if (shortcutValid(i, i + 2)) {
       erase(i, i + 2);
       if (i > 0) --i;
@@ -70,6 +67,7 @@ std::optional<std::vector<Eigen::VectorXd>> prunePathVerified(const std::vector<
                                                               const EdgeValidator& coarse_valid,
                                                               const EdgeValidator& fine_valid, std::mt19937_64& rng,
                                                               const PruningOptions& options) {
+  if (input.empty()) return input;
   const std::vector<int> kept = prunedIndices(input, coarse_valid, rng, options);
   std::vector<Eigen::VectorXd> path{input[static_cast<std::size_t>(kept.front())]};
   for (std::size_t k = 1; k < kept.size(); ++k) {
