@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "collision/collision_world.h"
+#include "motion/path_pruning.h"
 #include "robot/kinematics.h"
 
 namespace graspsim {
@@ -76,6 +77,11 @@ class MotionValidator {
   };
   PieceBounds boundPieces(const Eigen::VectorXd& q0, const Eigen::VectorXd& q1) const;
 };
+
+/// v's edge check as an EdgeValidator (for pruning); v must outlive it.
+inline EdgeValidator edgeValidator(MotionValidator& v) {
+  return [&v](const Eigen::VectorXd& a, const Eigen::VectorXd& b) { return v.isEdgeValid(a, b); };
+}
 
 /// The per-joint radii described above, for a group of `model`.
 Eigen::VectorXd sweptRadii(const RobotModel& model, const JointGroup& group);

@@ -118,9 +118,7 @@ Plan BaselineContext::buildPlan(const std::string& planner, const GraspGoal* goa
     arm.path = path;
     std::mt19937_64 prune_rng(rng());
     const auto t = Clock::now();
-    arm.pruned_path = prunePath(
-        arm.path, [this](const Eigen::VectorXd& a, const Eigen::VectorXd& b) { return validator->isEdgeValid(a, b); },
-        prune_rng, o.pruning);
+    arm.pruned_path = prunePath(arm.path, edgeValidator(*validator), prune_rng, o.pruning);
     motion_s += seconds(t, Clock::now());
     PlanGrasp& g = arm.grasp;
     g.hand = hand.name;

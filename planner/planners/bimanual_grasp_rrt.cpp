@@ -132,7 +132,6 @@ class PairFinder {
   std::size_t storedCount(int side) const { return stored_[side].size(); }
   const BiGraspScore& acceptedScore() const { return score_; }
   const BiGraspEvaluator& evaluator() const { return evaluator_; }
-  const Eigen::VectorXd& baseConfiguration() const { return q_base_; }
 
   void addStats(PlanStats& s) const {
     for (const auto& [k, v] : extra_) s.extra[k] += v;
@@ -168,11 +167,8 @@ class PairFinder {
     StoredTrajectory& st = stored_[side][i];
     if (st.path == StoredTrajectory::Path::kUnchecked) {
       GraspingTrajectory& t = st.trajectory;
-      MotionValidator &coarse = *coarse_[side], &fine = *fine_[side];
       std::mt19937_64 rng(t.prune_seed);
-      auto pruned = prunePathVerified(
-          t.path, [&coarse](const Eigen::VectorXd& a, const Eigen::VectorXd& b) { return coarse.isEdgeValid(a, b); },
-          [&fine](const Eigen::VectorXd& a, const Eigen::VectorXd& b) { return fine.isEdgeValid(a, b); }, rng, pruning_);
+      auto pruned = prunePathVerified(t.path, edgeValidator(*coarse_[side]), edgeValidator(*fine_[side]), rng, pruning_);
       st.path = pruned ? StoredTrajectory::Path::kValid : StoredTrajectory::Path::kInvalid;
       if (pruned) {
         t.pruned_path = std::move(*pruned);

@@ -179,10 +179,8 @@ struct GraspRrt::Impl {
   /// path passed it when the grasp was accepted, so a shortcut that fails falls back to it).
   std::vector<Eigen::VectorXd> prune(const std::vector<Eigen::VectorXd>& path) {
     std::mt19937_64 prune_rng(rng_());
-    auto pruned = prunePathVerified(
-        path, [this](const Eigen::VectorXd& a, const Eigen::VectorXd& b) { return validator_->isEdgeValid(a, b); },
-        [this](const Eigen::VectorXd& a, const Eigen::VectorXd& b) { return solution_validator_->isEdgeValid(a, b); },
-        prune_rng, o_.pruning);
+    auto pruned = prunePathVerified(path, edgeValidator(*validator_), edgeValidator(*solution_validator_), prune_rng,
+                                    o_.pruning);
     if (!pruned) throw Error("Grasp-RRT", "an accepted path fails its own solution check");  // a bug, not bad input
     return *pruned;
   }
