@@ -219,7 +219,6 @@ struct GraspRrt::Impl {
                     {"sphere_faces", sphere_.faceCount()}, {"approach_max_translation", o_.approach.max_translation},
                     {"approach_max_rotation", o_.approach.max_rotation}, {"closing_step", o_.closing.step},
                     {"epsilon_ows", evaluator_.epsilonOws()}};
-    const double total_time = iterations_ > 0 ? seconds(t0_, Clock::now()) : 0.0;
     PlanArm arm;
     arm.hand = hand_.name;
     arm.group = group_.name;
@@ -227,7 +226,9 @@ struct GraspRrt::Impl {
     if (best_.node >= 0 && best_.score.accepted) {
       plan.status = "success";
       arm.path = tree_.pathTo(best_.node);
+      const auto t_prune = Clock::now();
       arm.pruned_path = prune(arm.path);
+      stats_.extra["pruning_time_s"] = seconds(t_prune, Clock::now());
       arm.grasp = planGrasp(best_.closing, best_.score);
     } else {
       plan.status = "timeout";
@@ -235,8 +236,8 @@ struct GraspRrt::Impl {
     }
     plan.grasp = arm.grasp;
     plan.arms.push_back(arm);
+    // The total includes the final pruning, as the baselines' motion planning includes theirs.
     plan.stats = stats();
-    plan.stats.total_time_s = total_time;
     if (o_.record_search) {
       search_.sphere_centre = sphere_.centre();
       search_.sphere_subdivisions = o_.sphere_subdivisions;
