@@ -19,6 +19,7 @@ BaselineContext::BaselineContext(std::shared_ptr<const Scene> s, const BaselineO
       evaluator(*scene, o.evaluation, sharedOwsCache()),
       t0(Clock::now()) {
   if (!(o.edge_resolution_m > 0.0)) throw Error("--edge-resolution", "must be positive");
+  if (!(o.solution_resolution_m > 0.0)) throw Error("solution resolution", "must be positive");
   if (!(o.timeout_s > 0.0) && o.max_iterations <= 0)
     throw Error("--timeout", "give a time-out or an iteration budget: an unbounded search may never end");
   if (!(o.ik_probability > 0.0 && o.ik_probability <= 1.0)) throw Error("--ik-probability", "must lie in (0, 1]");
@@ -32,6 +33,7 @@ BaselineContext::BaselineContext(std::shared_ptr<const Scene> s, const BaselineO
   const CollisionReport start = world.check(q0);
   if (!start.valid) throw Error(scene->source, "start configuration is invalid: " + start.describe());
   validator = std::make_unique<MotionValidator>(world, group, o.edge_resolution_m);
+  solution_validator = std::make_unique<MotionValidator>(world, group, o.solution_resolution_m);
   q_start = group.gather(q0);
   grasps = o.grasps;
   if (grasps && grasps->hand != hand.name)
@@ -87,8 +89,19 @@ double BaselineContext::remaining() const {
   return o.timeout_s - seconds(t0, Clock::now());
 }
 
+std::optional<std::vector<Eigen::VectorXd>> BaselineContext::verifiedPath(const std::vector<Eigen::VectorXd>& path) {
+  const auto t = Clock::now();
+  std::mt19937_64 prune_rng(rng());
+  auto pruned = prunePathVerified(path, edgeValidator(*validator), edgeValidator(*solution_validator), prune_rng,
+                                  o.pruning);
+  motion_s += seconds(t, Clock::now());
+  if (!pruned) stats.extra["paths_failing_solution_check"] += 1;
+  return pruned;
+}
+
 Plan BaselineContext::buildPlan(const std::string& planner, const GraspGoal* goal,
-                                const std::vector<Eigen::VectorXd>& path) {
+                                const std::vector<Eigen::VectorXd>& path,
+                                const std::vector<Eigen::VectorXd>& pruned_path) {
   Plan plan;
   plan.scene = scene->source;
   plan.planner = planner;
@@ -96,6 +109,7 @@ Plan BaselineContext::buildPlan(const std::string& planner, const GraspGoal* goa
   plan.options = {{"timeout_s", o.timeout_s},
                   {"max_iterations", static_cast<double>(o.max_iterations)},
                   {"edge_resolution_m", o.edge_resolution_m},
+                  {"solution_resolution_m", o.solution_resolution_m},
                   {"extend_step", o.rrt.extend_step},
                   {"max_extend", o.rrt.max_extend},
                   {"grasp_count", static_cast<double>(o.grasp_planner.count)},
@@ -116,10 +130,7 @@ Plan BaselineContext::buildPlan(const std::string& planner, const GraspGoal* goa
   if (goal && goal->grasp >= 0 && !path.empty()) {
     plan.status = "success";
     arm.path = path;
-    std::mt19937_64 prune_rng(rng());
-    const auto t = Clock::now();
-    arm.pruned_path = prunePath(arm.path, edgeValidator(*validator), prune_rng, o.pruning);
-    motion_s += seconds(t, Clock::now());
+    arm.pruned_path = pruned_path;
     PlanGrasp& g = arm.grasp;
     g.hand = hand.name;
     g.preshape = hand.preshapes[preshape].name;

@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <random>
 #include <string>
 #include <vector>
@@ -32,6 +33,9 @@ struct BaselineOptions {
   double timeout_s = 10.0;          ///< wall clock for the whole query, grasp planning included; <= 0: none
   long max_iterations = 0;          ///< RRT iterations; 0: unlimited
   double edge_resolution_m = 0.01;  ///< as Grasp-RRT
+  /// As Grasp-RRT: the returned path is checked at this resolution (graspsim validate's), and a
+  /// path that fails it is not returned; the search goes on.
+  double solution_resolution_m = 0.002;
   /// Grasps planned per query (no grasp data exists beforehand), unless `grasps` is given.
   GraspPlannerOptions grasp_planner;
   std::shared_ptr<const GraspSet> grasps;               ///< offline grasp set: skips grasp planning
@@ -71,8 +75,14 @@ class BaselineContext {
     return std::chrono::duration<double>(b - a).count();
   }
 
-  /// The Plan: success with the goal and path, or timeout.
-  Plan buildPlan(const std::string& planner, const GraspGoal* goal, const std::vector<Eigen::VectorXd>& path);
+  /// A found path pruned (shortcuts at the search resolution) and checked at the solution
+  /// resolution, timed as motion planning; nullopt (and counted in
+  /// stats.extra["paths_failing_solution_check"]) when the path itself fails the finer check.
+  std::optional<std::vector<Eigen::VectorXd>> verifiedPath(const std::vector<Eigen::VectorXd>& path);
+
+  /// The Plan: success with the goal, the found path and its verified pruned path, or timeout.
+  Plan buildPlan(const std::string& planner, const GraspGoal* goal, const std::vector<Eigen::VectorXd>& path,
+                 const std::vector<Eigen::VectorXd>& pruned_path);
 
   std::shared_ptr<const Scene> scene;
   BaselineOptions o;
@@ -83,7 +93,8 @@ class BaselineContext {
   std::uint64_t seed;
   std::mt19937_64 rng;
   GraspEvaluator evaluator;
-  std::unique_ptr<MotionValidator> validator;
+  std::unique_ptr<MotionValidator> validator;           ///< search resolution
+  std::unique_ptr<MotionValidator> solution_validator;  ///< solution resolution
   Eigen::VectorXd q_start;  ///< group values
   std::shared_ptr<const GraspSet> grasps;
   Clock::time_point t0;

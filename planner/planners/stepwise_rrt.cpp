@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <numeric>
+#include <optional>
 
 namespace graspsim {
 
@@ -25,19 +26,35 @@ Plan planStepwiseRrt(std::shared_ptr<const Scene> scene, const BaselineOptions& 
   c.ik_s += BaselineContext::seconds(t, Clock::now());
   if (goal.grasp < 0) {
     c.stats.extra["no_goal"] = 1;
-    return c.buildPlan("rrt", nullptr, {});
+    return c.buildPlan("rrt", nullptr, {}, {});
   }
 
-  // Motion planning.
+  // Motion planning: RRT-Connect to the goal until a path passes the solution check (a path
+  // that fails it is planned again, in the time left).
   t = Clock::now();
   RrtConnectOptions rrt = c.o.rrt;
-  rrt.max_iterations = c.o.max_iterations;
-  rrt.timeout_s = c.o.timeout_s > 0.0 ? std::max(c.remaining(), 1e-9) : 0.0;
-  const RrtConnectResult r = planRrtConnect(*c.validator, c.q_start, goal.q, c.rng, rrt);
+  std::vector<Eigen::VectorXd> path;
+  std::optional<std::vector<Eigen::VectorXd>> pruned;
+  long iterations = 0;
+  int nodes = 0;
+  while (!pruned && !c.outOfTime()) {
+    if (c.o.max_iterations > 0 && iterations >= c.o.max_iterations) break;
+    rrt.max_iterations = c.o.max_iterations > 0 ? c.o.max_iterations - iterations : 0;
+    rrt.timeout_s = c.o.timeout_s > 0.0 ? std::max(c.remaining(), 1e-9) : 0.0;
+    RrtConnectResult r = planRrtConnect(*c.validator, c.q_start, goal.q, c.rng, rrt);
+    iterations += r.iterations;
+    nodes = r.nodes;
+    if (!r.solved) break;
+    c.motion_s += BaselineContext::seconds(t, Clock::now());
+    pruned = c.verifiedPath(r.path);  // times itself
+    t = Clock::now();
+    path = std::move(r.path);
+  }
   c.motion_s += BaselineContext::seconds(t, Clock::now());
-  c.stats.iterations = r.iterations;
-  c.stats.nodes = r.nodes;
-  return c.buildPlan("rrt", r.solved ? &goal : nullptr, r.path);
+  c.stats.iterations = iterations;
+  c.stats.nodes = nodes;
+  if (!pruned) return c.buildPlan("rrt", nullptr, {}, {});
+  return c.buildPlan("rrt", &goal, path, *pruned);
 }
 
 }  // namespace graspsim
