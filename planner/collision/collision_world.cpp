@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 
 #include "core/bisection.h"
 #include "core/error.h"
@@ -548,18 +549,42 @@ CheckSubset CollisionWorld::subsetForGroup(const JointGroup& group) const {
   for (std::size_t l = 0; l < m.links.size(); ++l)
     for (std::size_t k = 0; k < group.joints.size(); ++k) above[l][k] = m.isAncestorJoint(group.joints[k], static_cast<int>(l));
   CheckSubset subset;
+  std::vector<bool> moves(m.links.size(), false);
   for (int l : impl_->geometric_links) {
-    bool moves = false;
-    for (bool b : above[l]) moves = moves || b;
-    if (moves) subset.moving_links.push_back(l);
+    for (bool b : above[l]) moves[l] = moves[l] || b;
+    if (moves[l]) subset.moving_links.push_back(l);
   }
-  for (const auto& [a, b] : impl_->self_pairs)
-    if (above[a] != above[b]) subset.self_pairs.emplace_back(a, b);
+  std::map<int, std::vector<int>> by_still;  // ordered: the same subset for the same model
+  for (const auto& [a, b] : impl_->self_pairs) {
+    if (above[a] == above[b]) continue;  // the group does not change their relative pose
+    if (moves[a] && moves[b])
+      subset.moving_pairs.emplace_back(a, b);
+    else
+      by_still[moves[a] ? b : a].push_back(moves[a] ? a : b);
+  }
+  for (auto& [still, moving] : by_still) subset.still_pairs.push_back({still, std::move(moving)});
   return subset;
 }
 
 CollisionReport CollisionWorld::check(const Eigen::VectorXd& q_full, const CheckSubset& subset) {
-  return checkParts(q_full, &subset.moving_links, &subset.moving_links, nullptr, &subset.self_pairs);
+  CollisionReport r = checkParts(q_full, &subset.moving_links, &subset.moving_links, nullptr, nullptr);
+  if (!r.valid) return r;
+  Impl& im = *impl_;
+  const RobotModel& m = model();
+  btVector3 lo(INFINITY, INFINITY, INFINITY), hi(-INFINITY, -INFINITY, -INFINITY);
+  for (int l : subset.moving_links) {
+    lo.setMin(im.links[l].aabb_min);
+    hi.setMax(im.links[l].aabb_max);
+  }
+  for (const auto& group : subset.still_pairs) {
+    const auto& still = im.links[group.still];
+    if (!still.has_geometry() || !aabbOverlap(still.aabb_min, still.aabb_max, lo, hi, im.clearance)) continue;
+    for (int l : group.moving)
+      if (im.linkVsLink(im.links[l], still)) return {false, CollisionKind::Self, m.links[l].name, m.links[group.still].name};
+  }
+  for (const auto& [a, b] : subset.moving_pairs)
+    if (im.linkVsLink(im.links[a], im.links[b])) return {false, CollisionKind::Self, m.links[a].name, m.links[b].name};
+  return {};
 }
 
 bool CollisionWorld::isValid(const JointGroup& group, const Eigen::VectorXd& q_group) {

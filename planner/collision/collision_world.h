@@ -53,7 +53,14 @@ struct CheckFilter {
 /// outside the group keep the values of a configuration that passed a full check.
 struct CheckSubset {
   std::vector<int> moving_links;
-  std::vector<std::pair<int, int>> self_pairs;
+  /// The checked self pairs of a moving and a still link, grouped by the still link: one box
+  /// test against the moving links' union box settles all of a far link's pairs.
+  struct StillLinkPairs {
+    int still = -1;
+    std::vector<int> moving;
+  };
+  std::vector<StillLinkPairs> still_pairs;
+  std::vector<std::pair<int, int>> moving_pairs;  ///< checked self pairs of two moving links
 };
 
 /// The closest points between a robot link and the target object.

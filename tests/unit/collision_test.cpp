@@ -138,6 +138,36 @@ TEST(CollisionWorld, SetConfigurationUpdatesOnlyWhatMovedYetMatchesAFreshWorld) 
   }
 }
 
+TEST(CollisionWorld, AGroupsSubsetCheckAgreesWithTheFullCheck) {
+  // check(q, subsetForGroup(g)) tests only what g's joints can change, with the self pairs of
+  // still links settled by one box test against the moving links' union box. With the other
+  // joints at a configuration that passed a full check, it must agree with the full check on
+  // every configuration, including those in self-collision (hip + arm reaching into the torso).
+  const auto scene = loadScene(sourcePath("scenes/kitchen_drawer_cup.yaml"));
+  const JointGroup& g = scene->groupForHand("right");
+  CollisionWorld world(scene);
+  ASSERT_TRUE(world.check(scene->q_start).valid);
+  const CheckSubset subset = world.subsetForGroup(g);
+  EXPECT_FALSE(subset.still_pairs.empty());
+  const RobotModel& m = scene->robot->model;
+  std::mt19937_64 rng(11);
+  int self = 0, other = 0, valid = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    Eigen::VectorXd q = scene->q_start;
+    for (int j : g.joints) q[m.joints[j].q_index] = std::uniform_real_distribution<double>(m.joints[j].lower, m.joints[j].upper)(rng);
+    const CollisionReport full = world.check(q);
+    world.check(scene->q_start);  // the subset's precondition: the other joints passed a full check
+    const CollisionReport part = world.check(q, subset);
+    ASSERT_EQ(part.valid, full.valid) << "trial " << trial << ": full " << full.describe() << ", subset " << part.describe();
+    if (!full.valid) EXPECT_EQ(part.kind, full.kind) << "trial " << trial;
+    (full.valid ? valid : full.kind == CollisionKind::Self ? self : other) += 1;
+  }
+  // The sample exercises all three outcomes.
+  EXPECT_GT(self, 10);
+  EXPECT_GT(other, 10);
+  EXPECT_GT(valid, 10);
+}
+
 TEST(CollisionWorld, SelfCollisionHonoursAllowedPairs) {
   // The stub's sphere (r 0.03, 0.15 m out along the stub's z) sits at
   // (0.1 + 0.15 sin t, 0, 0.15 cos t); at t = -pi + 0.6 that is (0.015, 0, -0.124), inside the
