@@ -24,7 +24,7 @@ btTransform toBt(const Eigen::Isometry3d& X) {
 
 Eigen::Vector3d toEigen(const btVector3& v) { return {v.x(), v.y(), v.z()}; }
 
-bool aabbOverlap(const btVector3& amin, const btVector3& amax, const btVector3& bmin, const btVector3& bmax, double pad) {
+inline bool aabbOverlap(const btVector3& amin, const btVector3& amax, const btVector3& bmin, const btVector3& bmax, double pad) {
   return amin.x() <= bmax.x() + pad && bmin.x() <= amax.x() + pad && amin.y() <= bmax.y() + pad &&
          bmin.y() <= amax.y() + pad && amin.z() <= bmax.z() + pad && bmin.z() <= amax.z() + pad;
 }
@@ -549,20 +549,39 @@ CheckSubset CollisionWorld::subsetForGroup(const JointGroup& group) const {
   for (std::size_t l = 0; l < m.links.size(); ++l)
     for (std::size_t k = 0; k < group.joints.size(); ++k) above[l][k] = m.isAncestorJoint(group.joints[k], static_cast<int>(l));
   CheckSubset subset;
-  std::vector<bool> moves(m.links.size(), false);
+  std::vector<int> cluster_of(m.links.size(), -1);  // -1: still (no group joint above)
+  std::map<std::vector<bool>, int> cluster_ids;      // ordered: the same subset for the same model
+  std::vector<std::vector<int>> clusters;
   for (int l : impl_->geometric_links) {
-    for (bool b : above[l]) moves[l] = moves[l] || b;
-    if (moves[l]) subset.moving_links.push_back(l);
+    bool moves = false;
+    for (bool b : above[l]) moves = moves || b;
+    if (!moves) continue;
+    subset.moving_links.push_back(l);
+    const auto [it, added] = cluster_ids.emplace(above[l], static_cast<int>(clusters.size()));
+    if (added) clusters.emplace_back();
+    cluster_of[l] = it->second;
+    clusters[it->second].push_back(l);
   }
-  std::map<int, std::vector<int>> by_still;  // ordered: the same subset for the same model
+  // Each pair goes to the smaller cluster of its two links (a still link has none): the
+  // smaller union box culls more.
+  std::vector<std::map<int, std::vector<int>>> partners(clusters.size());
   for (const auto& [a, b] : impl_->self_pairs) {
     if (above[a] == above[b]) continue;  // the group does not change their relative pose
-    if (moves[a] && moves[b])
-      subset.moving_pairs.emplace_back(a, b);
+    const int ca = cluster_of[a], cb = cluster_of[b];
+    const bool a_probes = cb < 0 || (ca >= 0 && (clusters[ca].size() < clusters[cb].size() ||
+                                                 (clusters[ca].size() == clusters[cb].size() && ca < cb)));
+    if (a_probes)
+      partners[ca][b].push_back(a);
     else
-      by_still[moves[a] ? b : a].push_back(moves[a] ? a : b);
+      partners[cb][a].push_back(b);
   }
-  for (auto& [still, moving] : by_still) subset.still_pairs.push_back({still, std::move(moving)});
+  for (std::size_t c = 0; c < clusters.size(); ++c) {
+    if (partners[c].empty()) continue;
+    CheckSubset::ClusterPairs g;
+    g.cluster = clusters[c];
+    for (auto& [link, links] : partners[c]) g.partners.push_back({link, std::move(links)});
+    subset.pair_groups.push_back(std::move(g));
+  }
   return subset;
 }
 
@@ -571,19 +590,19 @@ CollisionReport CollisionWorld::check(const Eigen::VectorXd& q_full, const Check
   if (!r.valid) return r;
   Impl& im = *impl_;
   const RobotModel& m = model();
-  btVector3 lo(INFINITY, INFINITY, INFINITY), hi(-INFINITY, -INFINITY, -INFINITY);
-  for (int l : subset.moving_links) {
-    lo.setMin(im.links[l].aabb_min);
-    hi.setMax(im.links[l].aabb_max);
+  for (const auto& g : subset.pair_groups) {
+    btVector3 lo = im.links[g.cluster.front()].aabb_min, hi = im.links[g.cluster.front()].aabb_max;
+    for (int l : g.cluster) {
+      lo.setMin(im.links[l].aabb_min);
+      hi.setMax(im.links[l].aabb_max);
+    }
+    for (const auto& p : g.partners) {
+      const auto& other = im.links[p.link];
+      if (!aabbOverlap(other.aabb_min, other.aabb_max, lo, hi, im.clearance)) continue;
+      for (int l : p.cluster_links)
+        if (im.linkVsLink(im.links[l], other)) return {false, CollisionKind::Self, m.links[l].name, m.links[p.link].name};
+    }
   }
-  for (const auto& group : subset.still_pairs) {
-    const auto& still = im.links[group.still];
-    if (!still.has_geometry() || !aabbOverlap(still.aabb_min, still.aabb_max, lo, hi, im.clearance)) continue;
-    for (int l : group.moving)
-      if (im.linkVsLink(im.links[l], still)) return {false, CollisionKind::Self, m.links[l].name, m.links[group.still].name};
-  }
-  for (const auto& [a, b] : subset.moving_pairs)
-    if (im.linkVsLink(im.links[a], im.links[b])) return {false, CollisionKind::Self, m.links[a].name, m.links[b].name};
   return {};
 }
 

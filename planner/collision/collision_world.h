@@ -53,14 +53,19 @@ struct CheckFilter {
 /// outside the group keep the values of a configuration that passed a full check.
 struct CheckSubset {
   std::vector<int> moving_links;
-  /// The checked self pairs of a moving and a still link, grouped by the still link: one box
-  /// test against the moving links' union box settles all of a far link's pairs.
-  struct StillLinkPairs {
-    int still = -1;
-    std::vector<int> moving;
+  /// The self pairs to check, grouped for cheap box culling. A cluster is a set of links that
+  /// the group moves rigidly together (the same group joints above them); every checked pair
+  /// joins a link of a cluster with a partner outside it. A partner whose box misses the
+  /// cluster's union box touches none of its links: one box test settles those pairs.
+  struct ClusterPairs {
+    std::vector<int> cluster;  ///< links (with geometry) that move rigidly together
+    struct Partner {
+      int link = -1;
+      std::vector<int> cluster_links;  ///< the links of `cluster` it is paired with
+    };
+    std::vector<Partner> partners;
   };
-  std::vector<StillLinkPairs> still_pairs;
-  std::vector<std::pair<int, int>> moving_pairs;  ///< checked self pairs of two moving links
+  std::vector<ClusterPairs> pair_groups;
 };
 
 /// The closest points between a robot link and the target object.

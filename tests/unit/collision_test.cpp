@@ -148,7 +148,7 @@ TEST(CollisionWorld, AGroupsSubsetCheckAgreesWithTheFullCheck) {
   CollisionWorld world(scene);
   ASSERT_TRUE(world.check(scene->q_start).valid);
   const CheckSubset subset = world.subsetForGroup(g);
-  EXPECT_FALSE(subset.still_pairs.empty());
+  EXPECT_FALSE(subset.pair_groups.empty());
   const RobotModel& m = scene->robot->model;
   std::mt19937_64 rng(11);
   int self = 0, other = 0, valid = 0;
