@@ -311,6 +311,22 @@ TEST(IkRrtContract, CompareFreeWithinABudget) {
   EXPECT_GE(plan.stats.extra.at("goal_roots"), 1.0);
 }
 
+TEST(StepwiseRrt, APathThatFailsTheSolutionCheckIsPlannedAgain) {
+  // A search resolution of 0.3 m lets RRT-Connect step through compare_obstacle's board; the
+  // 2 mm solution check must catch such a path and the planner plan again, so that what it
+  // returns passes the contract's 2 mm check (seed 3 has one such path).
+  static const auto scene = loadScene(sourcePath("scenes/compare_obstacle.yaml"));
+  BaselineOptions o;
+  o.timeout_s = 0.0;
+  o.max_iterations = 5000;
+  o.grasp_planner.count = 10;
+  o.edge_resolution_m = 0.3;
+  const Plan plan = planStepwiseRrt(scene, o, 3);
+  ASSERT_EQ(plan.status, "success");
+  EXPECT_GE(plan.stats.extra.at("paths_failing_solution_check"), 1.0);
+  expectValidPlan(scene, plan);
+}
+
 TEST(BaselinesContract, SameSeedSamePlan) {
   const auto scene = compareFree();
   for (auto planner : {&planStepwiseRrt, &planIkRrt}) {
