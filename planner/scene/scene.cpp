@@ -96,6 +96,34 @@ Camera readCamera(const std::string& name, const YamlReader& c) {
   return cam;
 }
 
+/// robot.unchecked_pairs: [{links: [...], with: [...]}, ...] — every link of `links` with every
+/// link of `with` is left out of the self-collision check, on top of the hand description's
+/// allowed pairs (a scene's own collision sets, e.g. a reproduction of another setup's).
+std::shared_ptr<const Robot> withUncheckedPairs(const Robot& robot, const YamlReader& list) {
+  auto out = std::make_shared<Robot>(robot);
+  const RobotModel& m = out->model;
+  auto links = [&](const YamlReader& names) {
+    if (!names.isSequence() || names.size() == 0) names.fail("expected a list of link names");
+    std::vector<int> ids;
+    for (std::size_t i = 0; i < names.size(); ++i) {
+      const std::string n = names.at(i).string();
+      const int l = m.findLink(n);
+      if (l < 0) names.at(i).fail("unknown link '" + n + "'");
+      ids.push_back(l);
+    }
+    return ids;
+  };
+  if (!list.isSequence()) list.fail("expected a list of {links, with}");
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const YamlReader e = list.at(i);
+    e.allowKeys({"links", "with"});
+    for (int a : links(e["links"]))
+      for (int b : links(e["with"]))
+        if (a != b) out->allowPair(a, b);
+  }
+  return out;
+}
+
 }  // namespace
 
 std::shared_ptr<const Scene> loadScene(const std::string& path) {
@@ -109,10 +137,11 @@ std::shared_ptr<const Scene> loadScene(const std::string& path) {
 
   // Robot, base and start configuration.
   const YamlReader r = root["robot"];
-  r.allowKeys({"urdf", "hands", "base_pose", "start"});
+  r.allowKeys({"urdf", "hands", "base_pose", "start", "unchecked_pairs"});
   const std::string urdf = relativeTo(path, r["urdf"].string());
   const std::string hands = relativeTo(path, r["hands"].string());
   scene->robot = loadRobot(urdf, hands);  // its errors name the robot files themselves
+  if (r.has("unchecked_pairs")) scene->robot = withUncheckedPairs(*scene->robot, r["unchecked_pairs"]);
   const RobotModel& model = scene->robot->model;
   if (r.has("base_pose")) {
     r["base_pose"].allowKeys({"xyz", "rpy", "quaternion_wxyz"});

@@ -17,8 +17,10 @@ using test::scratchDir;
 using test::sourcePath;
 using test::writeFile;
 
-const char* kScenes[] = {"kitchen_drawer_cup", "sideboard_wok", "sideboard_bowl_ketchup", "bike",
-                         "compare_free",       "compare_obstacle", "quality_over_time",   "reference_can"};
+const char* kScenes[] = {"kitchen_drawer_cup", "sideboard_wok",          "sideboard_bowl_ketchup",
+                         "bike",               "compare_free",           "compare_obstacle",
+                         "quality_over_time",  "reference_can",          "compare_free_paper_sets",
+                         "compare_obstacle_paper_sets"};
 
 class EveryScene : public ::testing::TestWithParam<const char*> {};
 
@@ -66,6 +68,23 @@ TEST_P(EveryScene, LoadsWithAFreeStartAndARestingObject) {
 
 INSTANTIATE_TEST_SUITE_P(Scenes, EveryScene, ::testing::ValuesIn(kScenes));
 
+TEST(SceneRobot, UncheckedPairsAddToTheHandDescriptionsAllowedPairs) {
+  // compare_obstacle_paper_sets leaves the body set's pairs (the platform with the left arm) out
+  // of the self-collision check and keeps the moving arm against the body; the plain scene's
+  // robot keeps them all.
+  const auto plain = loadScene(sourcePath("scenes/compare_obstacle.yaml"));
+  const auto paper = loadScene(sourcePath("scenes/compare_obstacle_paper_sets.yaml"));
+  const RobotModel& m = paper->robot->model;
+  const int platform = m.findLink("Platform"), forearm_l = m.findLink("Underarm_L"), forearm_r = m.findLink("Underarm_R");
+  const int palm_r = m.findLink("Hand_Palm_2_R"), index_r = m.findLink("Index_R_J1");
+  EXPECT_FALSE(plain->robot->isAllowedPair(platform, forearm_l));
+  EXPECT_TRUE(paper->robot->isAllowedPair(platform, forearm_l));
+  EXPECT_FALSE(paper->robot->isAllowedPair(platform, forearm_r));  // moving arm vs body: checked
+  EXPECT_TRUE(paper->robot->isAllowedPair(forearm_r, index_r));    // within the moving set: not
+  EXPECT_FALSE(paper->robot->isAllowedPair(palm_r, index_r));      // the hand's own pairs: checked
+  EXPECT_GT(paper->robot->allowedPairs().size(), plain->robot->allowedPairs().size());
+}
+
 // A valid scene using the ARMAR-III files, then one defect at a time.
 std::string sceneText(const std::string& replace_from = "", const std::string& replace_to = "") {
   std::string s = "format: 1\nname: tiny\nrobot:\n  urdf: " + sourcePath("robots/armar3/armar3.urdf") +
@@ -107,6 +126,12 @@ TEST(BadSceneInput, EachDefectNamesTheFileAndField) {
       {"box: [1, 0.6, 0.8]", "box: [1, 0, 0.8]", "s.yaml: environment[0].shape.box: extents must be positive"},
       {"support: table", "support: shelf", "s.yaml: task.support: no body named 'shelf'"},
       {"target: [0, 0.8, 0.9]", "target: [-1.5, -1, 1.6]", "s.yaml: cameras.front.target: camera target coincides"},
+      {"Elbow_R: 0.55}\n", "Elbow_R: 0.55}\n  unchecked_pairs: [{links: [Platform], with: [Upperarm_X]}]\n",
+       "s.yaml: robot.unchecked_pairs[0].with[0]: unknown link 'Upperarm_X'"},
+      {"Elbow_R: 0.55}\n", "Elbow_R: 0.55}\n  unchecked_pairs: [{links: [Platform]}]\n",
+       "s.yaml: robot.unchecked_pairs[0].with: missing"},
+      {"Elbow_R: 0.55}\n", "Elbow_R: 0.55}\n  unchecked_pairs: [{links: [], with: [Platform]}]\n",
+       "s.yaml: robot.unchecked_pairs[0].links: expected a list of link names"},
   };
   for (const auto& c : cases) {
     const std::string e = load(sceneText(c.from, c.to));

@@ -67,7 +67,10 @@ int runTable2Suite(const Table2Options& o) {
 
   // The reachability map: built once for the (shared) planning group, before any query.
   std::vector<std::shared_ptr<const Scene>> scenes;
-  for (const auto& [name, count] : cases) scenes.push_back(loadScene(o.scenes_dir + "/" + name + ".yaml"));
+  if (o.collision_sets != "full" && o.collision_sets != "paper")
+    throw Error("--collision-sets", "expected full or paper, not '" + o.collision_sets + "'");
+  const std::string variant = o.collision_sets == "paper" ? "_paper_sets" : "";
+  for (const auto& [name, count] : cases) scenes.push_back(loadScene(o.scenes_dir + "/" + name + variant + ".yaml"));
   const Scene& s0 = *scenes.front();
   const HandSpec& hand = s0.robot->requireHand(s0.task.hands.front(), "scene");
   const JointGroup& group = s0.groupForHand(hand.name);
@@ -106,7 +109,7 @@ int runTable2Suite(const Table2Options& o) {
         const PlanStats& s = plan.stats;
         const double t_grasp = extra(plan, "grasp_planning_time_s"), t_ik = extra(plan, "ik_time_s");
         const double t_motion = planner == "grasp-rrt" ? s.total_time_s : extra(plan, "motion_planning_time_s");
-        Row& row = rows[scene->name][planner];
+        Row& row = rows[cases[c].first][planner];
         ++row.runs;
         if (plan.success()) {
           ++row.solved;
@@ -148,6 +151,10 @@ int runTable2Suite(const Table2Options& o) {
   std::cout << "Table II: RRT (stepwise), IK-RRT and Grasp-RRT, " << o.runs << " runs each, seeds " << o.seed << ".."
             << o.seed + o.runs - 1 << ", time-out " << o.timeout << " s per query, Grasp-RRT grasp probability "
             << o.grasp_probability << "; means over the solved runs\n";
+  std::cout << "collision sets: "
+            << (o.collision_sets == "paper" ? "the authors' (scenes/*_paper_sets.yaml: only the moving arm against the body)"
+                                            : "full (every link pair the hand description does not allow)")
+            << "\n";
   std::cout << "reachability map (built once, not in the rows): group " << group.name << ", " << map->samples()
             << " samples, " << map->filledBins() << "/" << map->totalBins() << " bins, " << ms(map->buildTime())
             << "\n\n";

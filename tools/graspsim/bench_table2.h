@@ -14,6 +14,9 @@ struct Table2Options {
   long reachability_samples = 1000000;
   double grasp_probability = 0.1;  ///< Grasp-RRT's p_grasp (the baselines have none)
   std::string scenes_dir = "scenes";
+  /// "full": compare_free / compare_obstacle; "paper": their *_paper_sets variants, which check
+  /// only the authors' collision sets (the scene files say which pairs).
+  std::string collision_sets = "full";
 };
 
 /// Runs RRT, IK-RRT and Grasp-RRT on compare_free (50 grasps) and compare_obstacle (200 grasps)

@@ -30,7 +30,7 @@ namespace graspsim::cli {
 namespace {
 
 struct BenchOptions {
-  std::string scene, out, hand, suite, ompl_log;
+  std::string scene, out, hand, suite, ompl_log, collision_sets = "full";
   long reachability_samples = 1000000;
   bool timeout_given = false;
   int runs = 50;
@@ -62,10 +62,12 @@ int runBench(const BenchOptions& o) {
     t.ompl_log = o.ompl_log;
     t.reachability_samples = o.reachability_samples;
     t.grasp_probability = o.grasp_probability;
+    t.collision_sets = o.collision_sets;
     return runTable2Suite(t);
   }
   if (o.scene.empty()) throw Error("--scene", "give a scene (or --suite table2)");
   if (!o.ompl_log.empty()) throw Error("--ompl-log", "only with --suite table2");
+  if (o.collision_sets != "full") throw Error("--collision-sets", "only with --suite table2");
   if (o.runs < 1) throw Error("--runs", "must be at least 1");
   if (!(o.timeout > 0.0)) throw Error("--timeout", "must be positive");
   if (!(o.min_quality >= 0.0)) throw Error("--min-quality", "must be >= 0");
@@ -143,6 +145,10 @@ void addBenchCommand(CLI::App& root, int& exit_code) {
   sub->add_option("--scene", o->scene, "Scene name (scenes/NAME.yaml) or file");
   sub->add_option("--suite", o->suite, "table2: RRT, IK-RRT and Grasp-RRT on compare_free / compare_obstacle (Table II)");
   sub->add_option("--ompl-log", o->ompl_log, "table2: also write the runs in the OMPL benchmark log format");
+  sub->add_option("--collision-sets", o->collision_sets,
+                  "table2: full (every link pair) or paper (the authors' sets: scenes/*_paper_sets.yaml)")
+      ->check(CLI::IsMember({"full", "paper"}))
+      ->capture_default_str();
   sub->add_option("--reachability-samples", o->reachability_samples, "table2: samples of the reachability map")
       ->capture_default_str();
   sub->add_option("--runs", o->runs, "Number of runs (seeds seed, seed+1, ...)")->capture_default_str();
