@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <sstream>
 #include <string>
 
@@ -119,6 +120,21 @@ TEST(BaselinesCli, Table2SuiteWritesTheTableJsonLinesAndTheOmplLog) {
   EXPECT_EQ(closers, 6);
 }
 
+TEST(BaselinesCli, Table2SuiteWithTheAuthorsCollisionSetsRunsTheirScenes) {
+  const auto dir = scratch();
+  const std::string jsonl = (dir / "runs.jsonl").string();
+  const CliResult r = graspsim(dir, "bench --suite table2 --runs 1 --timeout 0.5 --reachability-samples 2000 "
+                                    "--collision-sets paper --out '" + jsonl + "'");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("collision sets: the authors'"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("No Obstacle, 50 grasps"), std::string::npos) << r.out;
+  std::ifstream in(jsonl);
+  std::string line;
+  std::set<std::string> scenes;
+  while (std::getline(in, line)) scenes.insert(nlohmann::json::parse(line).at("scene").get<std::string>());
+  EXPECT_EQ(scenes, (std::set<std::string>{"compare_free_paper_sets", "compare_obstacle_paper_sets"}));
+}
+
 TEST(BaselinesCli, BadInputIsOneLineAndExitTwo) {
   const auto dir = scratch();
   const std::string bad = (dir / "bad.json").string();
@@ -141,6 +157,8 @@ TEST(BaselinesCli, BadInputIsOneLineAndExitTwo) {
       {"bench --scene compare_free --ompl-log x.log", "--ompl-log"},
       {"bench --scene compare_free --grasp-probability 0", "--grasp-probability"},
       {"bench --suite table2 --grasp-probability 1.5", "--grasp-probability"},
+      {"bench --suite table2 --collision-sets some", "--collision-sets"},
+      {"bench --scene compare_free --collision-sets paper", "--collision-sets"},
   };
   for (const auto& c : cases) {
     const CliResult r = graspsim(dir, c.args);
