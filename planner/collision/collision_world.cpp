@@ -22,6 +22,7 @@ btTransform toBt(const Eigen::Isometry3d& X) {
                      btVector3(t.x(), t.y(), t.z()));
 }
 
+btVector3 toBt(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 Eigen::Vector3d toEigen(const btVector3& v) { return {v.x(), v.y(), v.z()}; }
 
 inline bool aabbOverlap(const btVector3& amin, const btVector3& amax, const btVector3& bmin, const btVector3& bmax, double pad) {
@@ -46,9 +47,13 @@ struct ConvexPart {
 
   void place(const Eigen::Isometry3d& X) {
     X_WS = toBt(X);
-    shape->getAabb(X_WS, aabb_min, aabb_max);
     R_WS = X.linear();
     c_W = X * obb_centre;
+    // The world box of the OBB: what Bullet's getAabb gives for our margin-free boxes,
+    // cylinders, spheres and hulls (their local bounds), without a virtual call.
+    const Eigen::Vector3d e = R_WS.cwiseAbs() * obb_half;
+    aabb_min = toBt(Eigen::Vector3d(c_W - e));
+    aabb_max = toBt(Eigen::Vector3d(c_W + e));
   }
 };
 
