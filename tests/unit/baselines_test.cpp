@@ -323,19 +323,24 @@ TEST(StepwiseRrt, ShortcutsFoundAtTheSearchResolutionAreVerifiedAt2mm) {
 }
 
 TEST(StepwiseRrt, APathThatFailsTheSolutionCheckIsPlannedAgain) {
-  // A search resolution of 0.3 m lets RRT-Connect step through compare_obstacle's board; the
-  // 2 mm solution check must catch such a path and the planner plan again, so that what it
-  // returns passes the contract's 2 mm check (seed 3 has one such path).
-  static const auto scene = loadScene(sourcePath("scenes/compare_obstacle.yaml"));
+  // A search resolution of 1 m (one check per tree edge) lets RRT-Connect pass the fingers
+  // through the spray bottle now and then; the 2 mm solution check must catch such a path and
+  // the planner plan again, so that every returned plan passes the contract's 2 mm check.
+  // Several seeds, so that some of them meet such a path whatever the rounding of the day.
   BaselineOptions o;
   o.timeout_s = 0.0;
   o.max_iterations = 5000;
   o.grasp_planner.count = 10;
-  o.edge_resolution_m = 0.3;
-  const Plan plan = planStepwiseRrt(scene, o, 3);
-  ASSERT_EQ(plan.status, "success");
-  EXPECT_GE(plan.stats.extra.at("paths_failing_solution_check"), 1.0);
-  expectValidPlan(scene, plan);
+  o.edge_resolution_m = 1.0;
+  double failing = 0.0;
+  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+    const Plan plan = planStepwiseRrt(compareFree(), o, seed);
+    ASSERT_EQ(plan.status, "success") << "seed " << seed;
+    const auto it = plan.stats.extra.find("paths_failing_solution_check");
+    if (it != plan.stats.extra.end()) failing += it->second;
+    expectValidPlan(compareFree(), plan);
+  }
+  EXPECT_GE(failing, 1.0) << "no seed met a path that fails the 2 mm check: the test checks nothing";
 }
 
 TEST(BaselinesContract, SameSeedSamePlan) {
