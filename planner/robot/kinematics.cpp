@@ -33,7 +33,8 @@ Eigen::Isometry3d jointTransform(const Joint& j, const Eigen::VectorXd& q) {
     // joint frame: 12 products instead of building R and a 3x3 product.
     const int k = a.y() == 0.0 && a.z() == 0.0 ? 0 : a.x() == 0.0 && a.z() == 0.0 ? 1 : a.x() == 0.0 && a.y() == 0.0 ? 2 : -1;
     if (k >= 0 && std::abs(a[k]) == 1.0) {
-      const double s = std::sin(a[k] * angle), c = std::cos(angle);
+      double s, c;
+      ::sincos(a[k] * angle, &s, &c);  // one call for both (glibc); cos is even in the axis sign
       const int u = (k + 1) % 3, v = (k + 2) % 3;
       const Eigen::Vector3d cu = X_PC.linear().col(u), cv = X_PC.linear().col(v);
       X_PC.linear().col(u) = c * cu + s * cv;
