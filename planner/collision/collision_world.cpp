@@ -252,6 +252,26 @@ Eigen::Vector3d closestOnTriangle(const Eigen::Vector3d& p, const Eigen::Vector3
   return a + ab * (vb * denom) + ac * (vc * denom);
 }
 
+/// Below this gap (m) the closest-point direction is not trusted: witness points of ~1 m
+/// coordinates carry ~1e-15 m of double rounding (Bullet's double GJK: 1e-12 accuracy), so at
+/// 1e-7 m the direction is good to ~1e-8 rad; far below any mesh's feature size (> 0.1 mm).
+constexpr double kMinNormalGap = 1e-7;
+
+/// The contact normal at a pair of closest points a gap d apart (mesh frame): the direction
+/// from the object's point to the other one, which a rigid contact there pushes along. It is
+/// the face normal on a face interior and the normal between the faces at an edge or vertex.
+/// The face normal when d is too small for a direction, negative, or the direction points
+/// into the object (a point inside it). The closest point may lie on the triangle's border with
+/// the direction in its plane (a link on the top face, the side triangles' top edges equally
+/// close): u.n = 0 there up to rounding (~1e-8 at d > 1e-7 m), so the test allows -1e-6.
+Eigen::Vector3d contactNormal(const Eigen::Vector3d& gap, double d, const Eigen::Vector3d& face_normal) {
+  if (!(d > kMinNormalGap)) return face_normal;
+  const double len = gap.norm();
+  if (!(len > kMinNormalGap)) return face_normal;
+  const Eigen::Vector3d u = gap / len;
+  return u.dot(face_normal) > -1e-6 ? u : face_normal;
+}
+
 /// Keeps the triangle closest to a point (mesh frame).
 class PointQuery : public btTriangleCallback {
  public:
@@ -359,7 +379,8 @@ struct CollisionWorld::Impl {
         best.distance = q.best_distance;
         best.p_link_W = object->X_WM * toEigen(q.best_on_part);
         best.p_object_W = object->X_WM * toEigen(q.best_on_tri);
-        best.n_object_W = object->X_WM.linear() * object->mesh->faceNormal(q.best_triangle);
+        best.n_object_W = object->X_WM.linear() * contactNormal(toEigen(q.best_on_part - q.best_on_tri), q.best_distance,
+                                                                object->mesh->faceNormal(q.best_triangle));
       }
     }
     return best;
@@ -588,7 +609,7 @@ CollisionWorld::SurfaceQuery CollisionWorld::closestObjectPoint(const Eigen::Vec
     m.bvh->processAllTriangles(&q, c - pad, c + pad);
     if (q.best_triangle >= 0 && (q.best_distance <= r || r > 4.0 * extent.norm() + 10.0)) {
       out.p_W = m.X_WM * q.best_point;
-      out.n_W = m.X_WM.linear() * m.mesh->faceNormal(q.best_triangle);
+      out.n_W = m.X_WM.linear() * contactNormal(p_M - q.best_point, q.best_distance, m.mesh->faceNormal(q.best_triangle));
       out.distance = q.best_distance;
       return out;
     }

@@ -62,7 +62,11 @@ struct LinkObjectProximity {
   double distance = INFINITY;             ///< m; negative when penetrating
   Eigen::Vector3d p_link_W = Eigen::Vector3d::Zero();    ///< on the link surface
   Eigen::Vector3d p_object_W = Eigen::Vector3d::Zero();  ///< on the object surface
-  Eigen::Vector3d n_object_W = Eigen::Vector3d::Zero();  ///< object's outward surface normal there (unit)
+  /// Unit contact normal, out of the object: (p_link_W - p_object_W) / distance, the direction a
+  /// rigid contact at these points pushes the link. On a face interior that is the face normal;
+  /// at an edge or vertex (a cup's rim) it lies between the faces' normals. The closest
+  /// triangle's face normal when the gap is below 1e-7 m or negative (no reliable direction).
+  Eigen::Vector3d n_object_W = Eigen::Vector3d::Zero();
 };
 
 class CollisionWorld {
@@ -116,8 +120,9 @@ class CollisionWorld {
   /// The same for every link within `threshold` of the object: one record per link, its closest point.
   std::vector<LinkObjectProximity> objectProximities(const std::vector<int>& links, double threshold);
 
-  /// The point of the object surface closest to p_W, with the object's outward normal there
-  /// (the face normal of the closest triangle) and the distance.
+  /// The point of the object surface closest to p_W, the outward normal toward p_W (as
+  /// LinkObjectProximity::n_object_W: (p_W - point) / distance, the closest triangle's face
+  /// normal when p_W is on the surface or inside) and the distance.
   struct SurfaceQuery {
     Eigen::Vector3d p_W = Eigen::Vector3d::Zero();
     Eigen::Vector3d n_W = Eigen::Vector3d::Zero();

@@ -5,7 +5,7 @@
 // into grid_divisions^2 sub-triangles; their corners are the samples) and keeping the samples
 // within `distance` of the object surface; of those, at most `max_points` well spread ones
 // (farthest-point selection, deterministic) become contacts, each at the object's closest
-// surface point with the object's outward normal there.
+// surface point with the contact normal from there toward the sample (closestObjectPoint).
 
 #include <vector>
 

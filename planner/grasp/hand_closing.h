@@ -5,9 +5,10 @@
 // link, or until it reaches its limit. Fingers advance in lockstep rounds, so no finger gets a
 // head start. A joint that would collide is refined by bisection to within step / 2^refine of
 // the contact, so contacts are penetration-free by construction. Contacts are the touching
-// points on the target object, with the object's outward surface normal (one per touching
-// link, or the link's contact patch: the hand's contact model); touching anything else does
-// not count.
+// points on the target object, with the contact normal out of the object toward the link
+// (LinkObjectProximity::n_object_W; at an edge it lies between the faces' normals), one per
+// touching link, or the link's contact patch: the hand's contact model; touching anything else
+// does not count.
 
 #include <Eigen/Core>
 #include <vector>
@@ -27,7 +28,7 @@ struct HandClosingOptions {
 struct GraspContactPoint {
   int link = -1;
   Eigen::Vector3d p_W = Eigen::Vector3d::Zero();  ///< on the object surface
-  Eigen::Vector3d n_W = Eigen::Vector3d::Zero();  ///< object's outward normal there
+  Eigen::Vector3d n_W = Eigen::Vector3d::Zero();  ///< contact normal, out of the object (n_object_W)
   double distance = 0.0;                          ///< link-object gap (m)
 };
 
