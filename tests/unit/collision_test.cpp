@@ -197,6 +197,58 @@ TEST(CollisionWorld, ObjectProximityGivesSurfacePointAndOutwardNormal) {
   EXPECT_EQ(cautious.check(q).kind, CollisionKind::Object);
 }
 
+// The contact normal is the direction between the closest points, not the closest triangle's
+// face normal: a link beside a cube's edge, offset diagonally, touches the edge, and a rigid
+// contact there pushes at 45 deg between the two faces (a fingertip on a cup's rim). Old code
+// gave one face's normal, 45 deg off. Tolerance 1e-4 rad: Bullet's double GJK stops at a
+// relative distance accuracy of 1e-12, a direction error of at most sqrt(2e-12) ~ 1.4e-6 rad.
+TEST(CollisionWorld, ContactNormalAtAnEdgeLiesBetweenTheFaces) {
+  auto scene = loadBarScene(false);
+  // A 0.1 m cube at (0, 0.6, 0): faces y = 0.55 (normal -y) and z = 0.05 (+z) meet in the edge
+  // along x at (y, z) = (0.55, 0.05).
+  scene->object.mesh = std::make_shared<const TriangleMesh>(Shape::box({0.1, 0.1, 0.1}).toMesh());
+  scene->object.sim_mesh = scene->object.mesh;
+  CollisionWorld world(scene);
+  const int arm = scene->robot->model.findLink("arm");
+  // The arm's 0.5 x 0.05 x 0.05 box, centred at (0.25, 0, 0) at q = 0, moved so that its centre is at c.
+  auto placeArm = [&](const Eigen::Vector3d& c) {
+    world.setFloatingLinks({arm}, Eigen::Isometry3d(Eigen::Translation3d(c - Eigen::Vector3d(0.25, 0, 0))));
+  };
+  const double gap = 0.001, half = 0.025, tol = 1e-4;
+  const Eigen::Vector3d diagonal = Eigen::Vector3d(0, -1, 1).normalized();
+  auto angle = [](const Eigen::Vector3d& a, const Eigen::Vector3d& b) { return std::atan2(a.cross(b).norm(), a.dot(b)); };
+
+  // Diagonally off the edge: the arm's edge (-z, +y side) 1 mm out along -y and +z.
+  placeArm({0, 0.55 - gap - half, 0.05 + gap + half});
+  auto near = world.objectProximities({arm}, 0.002);
+  ASSERT_EQ(near.size(), 1u);
+  EXPECT_NEAR(near[0].distance, gap * std::sqrt(2.0), 1e-9);
+  EXPECT_NEAR(near[0].p_object_W.y(), 0.55, 1e-9);
+  EXPECT_NEAR(near[0].p_object_W.z(), 0.05, 1e-9);
+  EXPECT_NEAR(near[0].n_object_W.norm(), 1.0, 1e-12);
+  EXPECT_LT(angle(near[0].n_object_W, diagonal), tol) << near[0].n_object_W.transpose();
+
+  // Over the top face's interior: the face normal.
+  placeArm({0, 0.6, 0.05 + gap + half});
+  near = world.objectProximities({arm}, 0.002);
+  ASSERT_EQ(near.size(), 1u);
+  EXPECT_NEAR(near[0].distance, gap, 1e-9);
+  EXPECT_LT(angle(near[0].n_object_W, Eigen::Vector3d::UnitZ()), tol) << near[0].n_object_W.transpose();
+
+  // The point query (contact patches) likewise: off the edge diagonal, off the corner
+  // (-0.05, 0.55, 0.05) along its diagonal, over a face its normal, inside the face's normal.
+  auto n = world.closestObjectPoint({0, 0.55 - gap, 0.05 + gap});
+  EXPECT_NEAR(n.distance, gap * std::sqrt(2.0), 1e-12);
+  EXPECT_LT(angle(n.n_W, diagonal), tol) << n.n_W.transpose();
+  n = world.closestObjectPoint(Eigen::Vector3d(-0.05, 0.55, 0.05) + gap * Eigen::Vector3d(-1, -1, 1));
+  EXPECT_LT(angle(n.n_W, Eigen::Vector3d(-1, -1, 1).normalized()), tol) << n.n_W.transpose();
+  n = world.closestObjectPoint({0.01, 0.6, 0.05 + gap});
+  EXPECT_LT(angle(n.n_W, Eigen::Vector3d::UnitZ()), tol) << n.n_W.transpose();
+  n = world.closestObjectPoint({0.01, 0.6, 0.05 - gap});
+  EXPECT_NEAR(n.distance, gap, 1e-12);
+  EXPECT_LT(angle(n.n_W, Eigen::Vector3d::UnitZ()), tol) << n.n_W.transpose();
+}
+
 TEST(ArmarCollision, DrawerSceneStartIsFreeAndCollisionsAreNamed) {
   const auto scene = loadScene(sourcePath("scenes/kitchen_drawer_cup.yaml"));
   CollisionWorld world(scene);
