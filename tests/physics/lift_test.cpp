@@ -140,7 +140,8 @@ TEST(LiftTest, DrawerCupHookWithoutThumbDrops) {
 // slides the fingers onto the rim's top face and presses the cup into the drawer (measured ~100 N
 // on the rim top against ~30 N on the wall). Lifted, nothing balances the wall contacts' push and
 // the cup must stay in the drawer: the simulator must not hold a grasp that is force closure only
-// in the planner's model of the rim edge.
+// in the planner's old model of the rim edge (face normals; since the closest-point contact
+// normal the planner rejects it too).
 TEST(LiftTest, DrawerCupRimGraspDrops) {
   const auto scene = loadScene(test::sourcePath("scenes/kitchen_drawer_cup.yaml"));
   const Plan plan = loadPlan(test::sourcePath("tests/physics/data/kitchen_drawer_cup.seed104.plan.json"));
@@ -158,7 +159,8 @@ TEST(LiftTest, DrawerCupRimGraspDrops) {
 // kitchen_drawer_cup: the grasp, when a plan that holds exists. None of the planner's
 // drawer grasps tried so far holds robustly (seed104.plan.md: default options, --min-contacts 5,
 // --anytime 30, --min-quality 0.05, --preshape precision; seed 107 "holds" by chance, its
-// verdict flips with 0.1 N m of grip), so this skips unless $GRASPSIM_DRAWER_CUP_PLAN names one.
+// verdict flips with 0.1 N m of grip; with the closest-point contact normal seeds 101-112 give
+// three rim grasps, none held), so this skips unless $GRASPSIM_DRAWER_CUP_PLAN names one.
 TEST(LiftTest, DrawerCupPlannedGraspHolds) {
   std::string path = test::sourcePath("tests/physics/data/kitchen_drawer_cup.plan.json");
   if (const char* env = std::getenv("GRASPSIM_DRAWER_CUP_PLAN")) path = env;
