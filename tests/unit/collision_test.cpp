@@ -159,7 +159,9 @@ TEST(CollisionWorld, AGroupsSubsetCheckAgreesWithTheFullCheck) {
     world.check(scene->q_start);  // the subset's precondition: the other joints passed a full check
     const CollisionReport part = world.check(q, subset);
     ASSERT_EQ(part.valid, full.valid) << "trial " << trial << ": full " << full.describe() << ", subset " << part.describe();
-    if (!full.valid) EXPECT_EQ(part.kind, full.kind) << "trial " << trial;
+    if (!full.valid) {
+      EXPECT_EQ(part.kind, full.kind) << "trial " << trial;
+    }
     (full.valid ? valid : full.kind == CollisionKind::Self ? self : other) += 1;
   }
   // The sample exercises all three outcomes.
