@@ -1,6 +1,6 @@
 #include "grasp/approach.h"
 
-#include <Eigen/SVD>
+#include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
 
@@ -34,12 +34,13 @@ Eigen::Isometry3d graspingPose(const Eigen::Isometry3d& X_WG, const Eigen::Vecto
 
 namespace {
 
-/// dq = J⁺ e by the damped SVD pseudo-inverse.
+/// dq = J⁺ e by the damped pseudo-inverse, V diag(s / (s² + λ²)) Uᵀ e, computed as the equal
+/// Jᵀ (J Jᵀ + λ² I)⁻¹ e: a 6x6 LDLT instead of an SVD of the 6 x n Jacobian (with λ = 1e-3 the
+/// system's condition number stays below ~1e6, far inside double precision).
 Eigen::VectorXd dampedSolve(const Eigen::MatrixXd& J, const Eigen::Matrix<double, 6, 1>& e, double damping) {
-  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(J, Eigen::ComputeThinU | Eigen::ComputeThinV);
-  const Eigen::VectorXd s = svd.singularValues();
-  const Eigen::VectorXd s_inv = s.array() / (s.array().square() + damping * damping);
-  return svd.matrixV() * s_inv.asDiagonal() * (svd.matrixU().transpose() * e);
+  Eigen::Matrix<double, 6, 6> A = J * J.transpose();
+  A.diagonal().array() += damping * damping;
+  return J.transpose() * A.ldlt().solve(e);
 }
 
 /// One step q -> q_next within [lower, upper]. Without clamping, false when q + J⁺e leaves the
