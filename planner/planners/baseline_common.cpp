@@ -90,11 +90,9 @@ double BaselineContext::remaining() const {
 }
 
 std::optional<std::vector<Eigen::VectorXd>> BaselineContext::verifiedPath(const std::vector<Eigen::VectorXd>& path) {
-  const auto t = Clock::now();
   std::mt19937_64 prune_rng(rng());
   auto pruned = prunePathVerified(path, edgeValidator(*validator), edgeValidator(*solution_validator), prune_rng,
                                   o.pruning);
-  motion_s += seconds(t, Clock::now());
   if (!pruned) stats.extra["paths_failing_solution_check"] += 1;
   return pruned;
 }

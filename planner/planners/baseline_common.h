@@ -76,7 +76,7 @@ class BaselineContext {
   }
 
   /// A found path pruned (shortcuts at the search resolution) and checked at the solution
-  /// resolution, timed as motion planning; nullopt (and counted in
+  /// resolution (callers time it as motion planning); nullopt (and counted in
   /// stats.extra["paths_failing_solution_check"]) when the path itself fails the finer check.
   std::optional<std::vector<Eigen::VectorXd>> verifiedPath(const std::vector<Eigen::VectorXd>& path);
 

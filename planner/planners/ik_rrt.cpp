@@ -20,15 +20,13 @@ Plan planIkRrt(std::shared_ptr<const Scene> scene, const BaselineOptions& option
   std::vector<Eigen::VectorXd> path;
   const GraspGoal* solution_goal = nullptr;
   std::uniform_real_distribution<double> u01(0.0, 1.0);
-  double ik_time = 0.0, verify_time = 0.0;
+  double ik_time = 0.0;
   long iteration = 0;
   int restarts = 0;
   for (; !pruned && !candidates.empty(); ++iteration) {
     if (rrt->solved()) {
-      const auto t_v = Clock::now();
       path = rrt->solution();
       pruned = c.verifiedPath(path);
-      verify_time += BaselineContext::seconds(t_v, Clock::now());
       if (pruned) {
         solution_goal = &goals.at(rrt->solutionGoalRoot());
         break;
@@ -60,8 +58,7 @@ Plan planIkRrt(std::shared_ptr<const Scene> scene, const BaselineOptions& option
     goals.emplace(root, std::move(goal));
     rrt->connectStartTreeTo(root);
   }
-  // verifiedPath counted its own time in motion planning.
-  c.motion_s += BaselineContext::seconds(t, Clock::now()) - verify_time;
+  c.motion_s += BaselineContext::seconds(t, Clock::now());
   c.stats.extra["ik_time_in_motion_planning_s"] = ik_time;
   c.stats.extra["goal_roots"] = rrt->goalRoots();
   if (restarts > 0) c.stats.extra["tree_restarts"] = restarts;

@@ -45,9 +45,7 @@ Plan planStepwiseRrt(std::shared_ptr<const Scene> scene, const BaselineOptions& 
     iterations += r.iterations;
     nodes = r.nodes;
     if (!r.solved) break;
-    c.motion_s += BaselineContext::seconds(t, Clock::now());
-    pruned = c.verifiedPath(r.path);  // times itself
-    t = Clock::now();
+    pruned = c.verifiedPath(r.path);
     path = std::move(r.path);
   }
   c.motion_s += BaselineContext::seconds(t, Clock::now());
