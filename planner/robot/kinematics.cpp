@@ -28,19 +28,17 @@ Eigen::Isometry3d jointTransform(const Joint& j, const Eigen::VectorXd& q) {
   Eigen::Isometry3d X_PC = j.X_PJ;
   if (j.type == JointType::Revolute || j.type == JointType::Continuous) {
     const double angle = q[j.q_index];
-    const Eigen::Vector3d& a = j.axis;
     // About a coordinate axis (nearly every URDF joint) the rotation mixes two columns of the
     // joint frame: 12 products instead of building R and a 3x3 product.
-    const int k = a.y() == 0.0 && a.z() == 0.0 ? 0 : a.x() == 0.0 && a.z() == 0.0 ? 1 : a.x() == 0.0 && a.y() == 0.0 ? 2 : -1;
-    if (k >= 0 && std::abs(a[k]) == 1.0) {
+    if (const int k = j.axis_index; k >= 0) {
       double s, c;
-      ::sincos(a[k] * angle, &s, &c);  // one call for both (glibc); cos is even in the axis sign
+      ::sincos(j.axis[k] * angle, &s, &c);  // one call for both (glibc); cos is even in the axis sign
       const int u = (k + 1) % 3, v = (k + 2) % 3;
       const Eigen::Vector3d cu = X_PC.linear().col(u), cv = X_PC.linear().col(v);
       X_PC.linear().col(u) = c * cu + s * cv;
       X_PC.linear().col(v) = c * cv - s * cu;
     } else {
-      X_PC.linear() = X_PC.linear() * rotationAbout(a, angle);
+      X_PC.linear() = X_PC.linear() * rotationAbout(j.axis, angle);
     }
   } else if (j.type == JointType::Prismatic) {
     X_PC.translation() += X_PC.linear() * (j.axis * q[j.q_index]);

@@ -1,5 +1,7 @@
 #include "robot/robot_model.h"
 
+#include <cmath>
+
 #include "core/error.h"
 
 namespace graspsim {
@@ -56,6 +58,11 @@ void RobotModel::finalize() {
     frame_index_[links[i].name] = i;
   }
   q_joints.clear();
+  for (Joint& j : joints) {
+    j.axis_index = -1;
+    for (int k = 0; k < 3; ++k)
+      if (std::abs(j.axis[k]) == 1.0 && j.axis[(k + 1) % 3] == 0.0 && j.axis[(k + 2) % 3] == 0.0) j.axis_index = k;
+  }
   for (int j = 0; j < static_cast<int>(joints.size()); ++j) {
     if (joints[j].movable()) {
       joints[j].q_index = static_cast<int>(q_joints.size());

@@ -45,6 +45,7 @@ struct Joint {
   double max_velocity = 0.0;        ///< rad/s or m/s (0: not given)
   double max_effort = 0.0;          ///< N m or N (0: not given)
   int q_index = -1;                 ///< index into the configuration vector; -1 for fixed joints
+  int axis_index = -1;              ///< k if axis = ±e_k, else -1 (set by RobotModel::finalize)
 
   bool movable() const { return type != JointType::Fixed; }
 };
