@@ -123,15 +123,20 @@ TEST(LiftTest, TwentyTimesHeavierDrops) {
 // a hook of three fingers over the rim with no opposing thumb (the fixture's CloseHand left the
 // thumb in the air) is not a grasp — nothing squeezes the 3 mm wall, so the cup must stay in
 // the drawer. Data: tests/physics/data/kitchen_drawer_cup.no_thumb.plan.json (grasp_fixture.h).
-TEST(LiftTest, DrawerCupHookWithoutThumbDrops) {
+/// Replays a kitchen_drawer_cup plan of tests/physics/data (short hold) and expects the cup to
+/// stay in the drawer without the fingers sinking into it.
+LiftVerdict expectDrawerCupStays(const std::string& plan_file) {
   const auto scene = loadScene(test::sourcePath("scenes/kitchen_drawer_cup.yaml"));
-  const Plan plan = loadPlan(test::sourcePath("tests/physics/data/kitchen_drawer_cup.no_thumb.plan.json"));
+  const Plan plan = loadPlan(test::sourcePath("tests/physics/data/" + plan_file));
   const LiftVerdict v = runLiftTest(*scene, plan, shortHold());
   EXPECT_EQ(v.status, "ok");
   EXPECT_FALSE(v.held) << v.reason;
   EXPECT_LT(v.rise_m, 0.02);
   EXPECT_LT(v.max_penetration_m, 0.003);
+  return v;
 }
+
+TEST(LiftTest, DrawerCupHookWithoutThumbDrops) { expectDrawerCupStays("kitchen_drawer_cup.no_thumb.plan.json"); }
 
 // kitchen_drawer_cup, a real Grasp-RRT plan (seed 104, provenance and contact forces in
 // tests/physics/data/kitchen_drawer_cup.seed104.plan.md): three fingertips inside the cup on its
@@ -143,13 +148,7 @@ TEST(LiftTest, DrawerCupHookWithoutThumbDrops) {
 // in the planner's old model of the rim edge (face normals; since the closest-point contact
 // normal the planner rejects it too).
 TEST(LiftTest, DrawerCupRimGraspDrops) {
-  const auto scene = loadScene(test::sourcePath("scenes/kitchen_drawer_cup.yaml"));
-  const Plan plan = loadPlan(test::sourcePath("tests/physics/data/kitchen_drawer_cup.seed104.plan.json"));
-  const LiftVerdict v = runLiftTest(*scene, plan, shortHold());
-  EXPECT_EQ(v.status, "ok");
-  EXPECT_FALSE(v.held) << v.reason;
-  EXPECT_LT(v.rise_m, 0.02);
-  EXPECT_LT(v.max_penetration_m, 0.003);
+  const LiftVerdict v = expectDrawerCupStays("kitchen_drawer_cup.seed104.plan.json");
   EXPECT_LT(v.tracking_error_rad, 0.005);
   // The object rested during most of the approach (lift_test.h) and woke before the hand arrived.
   EXPECT_GT(v.object_rest_s, 1.0);
