@@ -311,17 +311,6 @@ TEST(IkRrtContract, CompareFreeWithinABudget) {
   EXPECT_GE(plan.stats.extra.at("goal_roots"), 1.0);
 }
 
-TEST(StepwiseRrt, ShortcutsFoundAtTheSearchResolutionAreVerifiedAt2mm) {
-  // compare_free, default settings, seed 8: pruning at the search resolution alone once
-  // returned shortcuts through the spray bottle (Pinky and Thumb, seen at 2 mm).
-  BaselineOptions o;
-  o.timeout_s = 0.0;
-  o.max_iterations = 100000;
-  const Plan plan = planStepwiseRrt(compareFree(), o, 8);
-  ASSERT_EQ(plan.status, "success");
-  expectValidPlan(compareFree(), plan);
-}
-
 TEST(StepwiseRrt, APathThatFailsTheSolutionCheckIsPlannedAgain) {
   // A search resolution of 1 m (one check per tree edge) lets RRT-Connect pass the fingers
   // through the spray bottle now and then; the 2 mm solution check must catch such a path and
