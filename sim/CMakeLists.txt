@@ -7,8 +7,11 @@ add_library(graspsim_sim SHARED
   control/cartesian.cpp
   dynamics/mass_properties.cpp
   dynamics/convex_decomposition.cpp
+  dynamics/hull_shape.cpp
+  dynamics/joint_motor.cpp
   dynamics/simulation.cpp
   dynamics/lift_test.cpp
+  dynamics/motor_row_solver.cpp
   render/camera.cpp
   render/draw_list.cpp
   render/image.cpp

@@ -41,7 +41,10 @@ graspsim_add_gtest(physics_tests physics
   physics/bimanual_lift_test.cpp
   physics/state_test.cpp
   physics/panda_lift_test.cpp
+  physics/bullet_parts_test.cpp
 )
+# bullet_parts_test.cpp checks the simulator's Bullet subclasses against Bullet's own classes.
+target_link_libraries(physics_tests PRIVATE PkgConfig::BULLET64)
 # Writes the hand-made bimanual plan in tests/physics/data (run by hand; not a test).
 add_executable(make_bimanual_plan physics/make_bimanual_plan.cpp)
 target_link_libraries(make_bimanual_plan PRIVATE graspsim::planner graspsim::sim GTest::gtest)

@@ -15,12 +15,19 @@
 #include <set>
 
 #include "core/error.h"
+#include "dynamics/hull_shape.h"
+#include "dynamics/joint_motor.h"
 #include "dynamics/mass_properties.h"
+#include "dynamics/motor_row_solver.h"
 #include "robot/kinematics.h"
 
 namespace graspsim {
 
 namespace {
+
+// Hulls up to this many vertices keep Bullet's scan for support points: the scan of a small
+// hull costs about what a walk's neighbour checks do.
+constexpr int kScannedHullVertices = 32;
 
 btVector3 toBt(const Eigen::Vector3d& v) { return btVector3(v.x(), v.y(), v.z()); }
 Eigen::Vector3d toEigen(const btVector3& v) { return {v.x(), v.y(), v.z()}; }
@@ -87,7 +94,7 @@ struct Simulation::Impl {
   std::vector<RigidGroup> groups;            // [0] = base
   std::vector<int> group_of_link;            // model link -> group
   std::vector<int> mb_link_of_q;             // q index -> multibody link, -1 if locked
-  std::vector<btMultiBodyJointMotor*> motor_of_q;
+  std::vector<JointMotor*> motor_of_q;
   struct Target {
     double q = 0, qdot = 0, effort = 0, kp = 0.2;
   };
@@ -130,8 +137,14 @@ struct Simulation::Impl {
     for (const auto& p : points) coords.insert(coords.end(), {p.x(), p.y(), p.z()});
     btConvexHullComputer hc;
     const double shrunk = hc.compute(coords.data(), 3 * sizeof(double), static_cast<int>(points.size()), m, 0.25);
-    auto* hull = new btConvexHullShape();
-    for (int i = 0; i < hc.vertices.size(); ++i) hull->addPoint(hc.vertices[i], false);
+    // Past a few dozen vertices an edge walk finds support points faster than a scan (hull_shape.h).
+    btConvexHullShape* hull = nullptr;
+    if (hc.vertices.size() > kScannedHullVertices) {
+      hull = new HullShape(hc);
+    } else {
+      hull = new btConvexHullShape();
+      for (int i = 0; i < hc.vertices.size(); ++i) hull->addPoint(hc.vertices[i], false);
+    }
     // The margin first: the cached AABB is the hull grown by the margin at the time of the
     // recalculation (with Bullet's default 0.04 m every piece's box would be 8 cm too wide,
     // and every piece near a wall would run a narrowphase test each step).
@@ -329,7 +342,7 @@ struct Simulation::Impl {
         constraints.emplace_back(new btMultiBodyJointLimitConstraint(multibody.get(), link, joint.lower, joint.upper));
         world->addMultiBodyConstraint(constraints.back().get());
       }
-      auto* motor = new btMultiBodyJointMotor(multibody.get(), link, 0, 0.0, 0.0);
+      auto* motor = new JointMotor(multibody.get(), link);
       constraints.emplace_back(motor);
       world->addMultiBodyConstraint(motor);
       motor_of_q[qi] = motor;
@@ -485,7 +498,7 @@ Simulation::Simulation(const Scene& scene, const RobotModel& model, const SimOpt
   s.config = std::make_unique<btDefaultCollisionConfiguration>();
   s.dispatcher = std::make_unique<btCollisionDispatcher>(s.config.get());
   s.broadphase = std::make_unique<btDbvtBroadphase>();
-  s.solver = std::make_unique<btMultiBodyConstraintSolver>();
+  s.solver = std::make_unique<MotorRowSolver>();
   s.world = std::make_unique<btMultiBodyDynamicsWorld>(s.dispatcher.get(), s.broadphase.get(), s.solver.get(), s.config.get());
   s.world->setGravity(btVector3(0, 0, -options.gravity));
   btContactSolverInfo& info = s.world->getSolverInfo();
@@ -533,7 +546,7 @@ SimStatus Simulation::step() {
   // 1. Actuators: each motor is a velocity constraint toward qdot + kp (q* - q) / dt whose
   //    impulse is bounded by effort * dt.
   for (int qi = 0; qi < s.model.nq(); ++qi) {
-    btMultiBodyJointMotor* motor = s.motor_of_q[qi];
+    JointMotor* motor = s.motor_of_q[qi];
     if (!motor) continue;
     const Impl::Target& t = s.targets[qi];
     motor->setPositionTarget(t.q, t.kp);

@@ -11,15 +11,18 @@
 //    finger grasps with this combination: hold slip 0.1-0.35 mm where 1/240 s gave 1.4-2.7 mm,
 //    and 100 iterations at 1/240 s were not better. 1 kHz also resolves the fingers' 0.5 kg
 //    links against 60-120 N m arm motors without stiffness trouble. No substeps.
-//    Cost: the solver is ~80 % of a replay (callgrind, drawer scene), most of it the joint
-//    motors' rows (20 free joints, 50 iterations; Bullet's motor row spans the multibody's
-//    velocities twice, as body A and as its own reaction body B). Callgrind of the seed-104
-//    drawer replay with the lift test's approach savings: solver 76 % (iterations 50 %, their
-//    row setup 22 %, of which the motors' createConstraintRows 17 %), collision detection 18 %
-//    (compound pairs, GJK 13 %), the convex decomposition of the cup 2.4 %. 2 ms steps halve the cost
-//    and kept the lift tests' verdicts (spray bottle held, open, one finger, 20x heavier; wok
-//    held), with twice the tracking error (2 mrad) and ~1.5x the hold slip: not taken, the
-//    notes' 1 ms stays.
+//    Cost: the solver's rows are most of a replay. Bullet's own joint motor is a constraint
+//    between the multibody and itself, so each of its rows makes six passes over the
+//    multibody's velocities per iteration (a dot product and two updates, for body A and again
+//    for B); the simulator's JointMotor (joint_motor.h) and MotorRowSolver (motor_row_solver.h)
+//    solve the same rows with one pass. Object hulls with many vertices find GJK's support
+//    points by walking their edges (hull_shape.h). Each part is tested against the Bullet class
+//    it replaces (tests/physics/bullet_parts_test.cpp). Seed-104 drawer replay: 5.5x -> 8.8x
+//    real time with the same final cup pose to the last bit; the spray bottle's 3.9x -> 6.8x,
+//    its final pose 0.6 mm apart (the motor rows now come first in each iteration).
+//    2 ms steps would halve the cost and kept the lift tests' verdicts (spray bottle held,
+//    open, one finger, 20x heavier; wok held), with twice the tracking error (2 mrad) and
+//    ~1.5x the hold slip: not taken, the notes' 1 ms stays.
 //  * Double-precision Bullet (PkgConfig::BULLET64), damping 0 on the multibody (Bullet's
 //    default is 0.04), no deactivation (canSleep false, DISABLE_DEACTIVATION on every free
 //    body), restitution 0. Bullet's own sleeping is not used: its islands join the object with

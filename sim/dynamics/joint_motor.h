@@ -1,0 +1,37 @@
+#pragma once
+// JointMotor: a one-degree-of-freedom joint motor that acts on its multibody once.
+//
+// Bullet's btMultiBodyJointMotor is built as a constraint between the multibody and itself
+// (body A = body B = the robot), with an all-zero Jacobian for B. The solver does not know
+// that B's part is zero: every motor row computes B's response to a unit impulse in its setup
+// (one articulated-body pass) and then dots and updates B's whole velocity vector in each of
+// the 50 iterations. With the robot's ~20 free joints those wasted halves were a large part of a
+// lift test's cost (simulation.h). This motor has no body B. Its row has the same Jacobian, the
+// same right-hand side and the same impulse bound, so the solver computes the same impulses:
+// what is dropped only ever added zeros.
+//
+// Bullet-level helper for Simulation (simulation.cpp); nothing outside sim/dynamics uses it.
+
+#include <BulletDynamics/ConstraintSolver/btSolverBody.h>
+#include <BulletDynamics/Featherstone/btMultiBodyJointMotor.h>
+
+namespace graspsim {
+
+class JointMotor : public btMultiBodyJointMotor {
+ public:
+  /// A motor on the single degree of freedom of `link` (revolute or prismatic), starting limp
+  /// (impulse bound 0) with zero targets.
+  JointMotor(btMultiBody* body, int link);
+
+  int getIslandIdB() const override;
+  void createConstraintRows(btMultiBodyConstraintArray& rows, btMultiBodyJacobianData& data,
+                            const btContactSolverInfo& info) override;
+
+ private:
+  // Bullet's row filling reads body B from the solver's body pool whenever B is not a
+  // multibody. It gets this pool of one empty, immovable body to read; the finished row then
+  // names no body B at all, so the solver never touches one.
+  btAlignedObjectArray<btSolverBody> no_body_;
+};
+
+}  // namespace graspsim

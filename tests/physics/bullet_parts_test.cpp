@@ -1,0 +1,149 @@
+// The simulator's own Bullet parts against the Bullet classes they replace: HullShape's edge walk
+// against btConvexHullShape's scan, and JointMotor + MotorRowSolver against btMultiBodyJointMotor
+// + btMultiBodyConstraintSolver. Both replacements exist for speed only (their headers), so they
+// must give the same answers.
+
+#include <BulletCollision/CollisionShapes/btConvexHullShape.h>
+#include <BulletDynamics/Featherstone/btMultiBody.h>
+#include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
+#include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+#include <BulletDynamics/Featherstone/btMultiBodyJointMotor.h>
+#include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
+#include <btBulletDynamicsCommon.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+#include <random>
+#include <vector>
+
+#include "dynamics/hull_shape.h"
+#include "dynamics/joint_motor.h"
+#include "dynamics/motor_row_solver.h"
+
+namespace {
+
+using namespace graspsim;
+
+// A bottle-like cloud: rings of a cylinder (exact ties along the axis and in the ring planes)
+// under a dome, 400 points.
+btConvexHullComputer bottleHull() {
+  std::vector<double> xyz;
+  for (int ring = 0; ring < 10; ++ring)
+    for (int k = 0; k < 24; ++k) {
+      const double a = 2 * M_PI * k / 24;
+      xyz.insert(xyz.end(), {0.04 * std::cos(a), 0.04 * std::sin(a), 0.02 * ring});
+    }
+  for (int lat = 1; lat <= 6; ++lat)
+    for (int k = 0; k < 24; ++k) {
+      const double a = 2 * M_PI * (k + 0.5 * lat) / 24, e = 0.25 * M_PI * lat / 6;
+      xyz.insert(xyz.end(), {0.04 * std::cos(e) * std::cos(a), 0.04 * std::cos(e) * std::sin(a), 0.18 + 0.04 * std::sin(e)});
+    }
+  btConvexHullComputer hc;
+  hc.compute(xyz.data(), 3 * sizeof(double), static_cast<int>(xyz.size() / 3), 0.0, 0.0);
+  return hc;
+}
+
+TEST(HullShape, SupportPointsAreTheScansOnes) {
+  const btConvexHullComputer hc = bottleHull();
+  ASSERT_GT(hc.vertices.size(), 150);
+  HullShape walk(hc);
+  btConvexHullShape scan;
+  for (int i = 0; i < hc.vertices.size(); ++i) scan.addPoint(hc.vertices[i], i + 1 == hc.vertices.size());
+  std::vector<btVector3> dirs = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}, {1, 1, 0}, {0, 1, -1}};
+  std::mt19937 rng(7);
+  std::normal_distribution<double> g;
+  for (int i = 0; i < 2000; ++i) dirs.emplace_back(g(rng), g(rng), g(rng));
+  for (int i = 0; i < 200; ++i) dirs.emplace_back(g(rng), g(rng), 0.0);  // ring planes: ties along z
+  int ties = 0;
+  for (const btVector3& d : dirs) {
+    const btVector3 expected = scan.localGetSupportingVertexWithoutMargin(d);
+    // GJK's entry point: with CUSTOM_CONVEX_SHAPE_TYPE it reaches the walk through the virtual.
+    const btVector3 got = walk.localGetSupportVertexWithoutMarginNonVirtual(d);
+    EXPECT_EQ(got, expected) << "direction " << d.x() << " " << d.y() << " " << d.z();
+    int at_max = 0;
+    for (int i = 0; i < hc.vertices.size(); ++i) at_max += d.dot(hc.vertices[i]) == d.dot(expected);
+    ties += at_max > 1;
+  }
+  EXPECT_GT(ties, 100);  // the tie rule was exercised
+  EXPECT_EQ(walk.getShapeType(), CUSTOM_CONVEX_SHAPE_TYPE);
+}
+
+// A fixed-base chain of four 1 kg links on revolute joints about y, in its own world.
+struct Chain {
+  btDefaultCollisionConfiguration config;
+  btCollisionDispatcher dispatcher{&config};
+  btDbvtBroadphase broadphase;
+  std::unique_ptr<btMultiBodyConstraintSolver> solver;
+  std::unique_ptr<btMultiBodyDynamicsWorld> world;
+  std::unique_ptr<btMultiBody> body;
+  std::vector<std::unique_ptr<btMultiBodyJointMotor>> motors;
+  btSphereShape ball{0.01};
+  std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;  // Bullet solves only constraints of links with colliders
+
+  explicit Chain(bool ours) {
+    solver = ours ? std::make_unique<MotorRowSolver>() : std::make_unique<btMultiBodyConstraintSolver>();
+    world = std::make_unique<btMultiBodyDynamicsWorld>(&dispatcher, &broadphase, solver.get(), &config);
+    world->setGravity(btVector3(0, 0, -9.81));
+    world->getSolverInfo().m_numIterations = 50;
+    const int n = 4;
+    body = std::make_unique<btMultiBody>(n, 5.0, btVector3(1, 1, 1), true, false);
+    for (int i = 0; i < n; ++i)
+      body->setupRevolute(i, 1.0, btVector3(0.01 * (i + 1), 0.02, 0.01), i - 1, btQuaternion::getIdentity(), btVector3(0, 1, 0),
+                          btVector3(0, 0, 0.15), btVector3(0, 0, 0.15), true);
+    body->setLinearDamping(0);
+    body->setAngularDamping(0);
+    body->finalizeMultiDof();
+    world->addMultiBody(body.get());
+    btAlignedObjectArray<btQuaternion> w2l;
+    btAlignedObjectArray<btVector3> lo;
+    body->forwardKinematics(w2l, lo);
+    for (int i = 0; i < n; ++i) {
+      colliders.emplace_back(new btMultiBodyLinkCollider(body.get(), i));
+      colliders.back()->setCollisionShape(&ball);
+      colliders.back()->setWorldTransform(body->getLink(i).m_cachedWorldTransform);
+      world->addCollisionObject(colliders.back().get());
+      body->getLink(i).m_collider = colliders.back().get();
+    }
+    for (int i = 0; i < n; ++i) {
+      motors.emplace_back(ours ? new JointMotor(body.get(), i) : new btMultiBodyJointMotor(body.get(), i, 0, 0.0, 0.0));
+      world->addMultiBodyConstraint(motors.back().get());
+    }
+  }
+  ~Chain() {
+    for (auto& m : motors) world->removeMultiBodyConstraint(m.get());
+    for (auto& c : colliders) world->removeCollisionObject(c.get());
+    world->removeMultiBody(body.get());
+  }
+  void step(double t) {
+    const double dt = 1e-3;
+    for (int i = 0; i < 4; ++i) {
+      motors[i]->setPositionTarget(0.8 * std::sin(2.0 * t + i), 0.2);
+      motors[i]->setVelocityTarget(1.6 * std::cos(2.0 * t + i), 1.0);
+      // Joint 0 carries the chain against gravity with at most 2 N m: it saturates.
+      motors[i]->setMaxAppliedImpulse((i == 0 ? 2.0 : 50.0) * dt);
+    }
+    world->stepSimulation(dt, 0, dt);
+  }
+};
+
+TEST(MotorRowSolver, MatchesBulletsMotorsAndSolver) {
+  Chain bullet(false), ours(true);
+  double largest = 0.0, saturated = 0.0;
+  for (int k = 1; k <= 2000; ++k) {
+    bullet.step(k * 1e-3);
+    ours.step(k * 1e-3);
+    for (int i = 0; i < 4; ++i) {
+      largest = std::max(largest, std::abs(ours.body->getJointPos(i) - bullet.body->getJointPos(i)));
+      largest = std::max(largest, std::abs(ours.body->getJointVel(i) - bullet.body->getJointVel(i)));
+    }
+    saturated = std::max(saturated, std::abs(bullet.motors[0]->getAppliedImpulse(0)) / 2e-3);
+  }
+  // The same rows in the same order: only the summation order of the multibody's velocity change
+  // differs, a few ulps per step.
+  EXPECT_LT(largest, 1e-9);
+  EXPECT_NEAR(saturated, 1.0, 1e-12);  // the 2 N m bound was reached, so clamping was compared too
+  EXPECT_GT(std::abs(bullet.body->getJointPos(3)), 1e-3);  // the chain moved
+}
+
+}  // namespace
