@@ -9,6 +9,7 @@ add_library(graspsim_sim SHARED
   dynamics/convex_decomposition.cpp
   dynamics/hull_shape.cpp
   dynamics/joint_motor.cpp
+  dynamics/joint_space_inertia.cpp
   dynamics/simulation.cpp
   dynamics/lift_test.cpp
   dynamics/motor_row_solver.cpp

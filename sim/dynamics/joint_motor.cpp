@@ -6,7 +6,8 @@
 
 namespace graspsim {
 
-JointMotor::JointMotor(btMultiBody* body, int link) : btMultiBodyJointMotor(body, link, 0, 0.0, 0.0) {
+JointMotor::JointMotor(btMultiBody* body, int link, JointSpaceInertia* inertia)
+    : btMultiBodyJointMotor(body, link, 0, 0.0, 0.0), inertia_(inertia) {
   m_bodyB = nullptr;  // the Jacobian size then covers body A only (allocateJacobiansMultiDof)
   m_linkB = -1;
   btSolverBody& none = no_body_.expandNonInitializing();
@@ -34,13 +35,17 @@ void JointMotor::createConstraintRows(btMultiBodyConstraintArray& rows, btMultiB
   v_target = btMin(btMax(v_target, -m_rhsClamp), m_rhsClamp);
 
   btMultiBodySolverConstraint& row = rows.expandNonInitializing();
-  const btVector3 zero(0, 0, 0);
-  btAlignedObjectArray<btSolverBody>* pool = data.m_solverBodyPool;
-  data.m_solverBodyPool = &no_body_;
-  row.m_solverBodyIdB = 0;
-  fillMultiBodyConstraint(row, data, jacobianA(0), nullptr, zero, zero, zero, zero, 0, info, -m_maxAppliedImpulse,
-                          m_maxAppliedImpulse, false, 1, false, v_target);
-  data.m_solverBodyPool = pool;
+  if (inertia_ && JointSpaceInertia::supports(*m_bodyA)) {
+    fillRow(row, data, info, v_target);
+  } else {
+    const btVector3 zero(0, 0, 0);
+    btAlignedObjectArray<btSolverBody>* pool = data.m_solverBodyPool;
+    data.m_solverBodyPool = &no_body_;
+    row.m_solverBodyIdB = 0;
+    fillMultiBodyConstraint(row, data, jacobianA(0), nullptr, zero, zero, zero, zero, 0, info, -m_maxAppliedImpulse,
+                            m_maxAppliedImpulse, false, 1, false, v_target);
+    data.m_solverBodyPool = pool;
+  }
   row.m_solverBodyIdA = -1;  // body A is the multibody
   row.m_solverBodyIdB = -1;  // no body B
   row.m_orgConstraint = this;
@@ -57,6 +62,45 @@ void JointMotor::createConstraintRows(btMultiBodyConstraintArray& rows, btMultiB
     row.m_contactNormal1.setZero();
     row.m_relpos1CrossNormal = quatRotate(R, l.m_axes[0].m_topVec);
   }
+}
+
+void JointMotor::fillRow(btMultiBodySolverConstraint& row, btMultiBodyJacobianData& data, const btContactSolverInfo& info,
+                         btScalar v_target) {
+  // What fillMultiBodyConstraint does for this row (a unit Jacobian on body A, no body B, no
+  // position error), with the response taken from the shared inverse inertia.
+  row.m_multiBodyA = m_bodyA;
+  row.m_multiBodyB = nullptr;
+  row.m_linkA = m_linkA;
+  row.m_linkB = -1;
+  const int n = m_bodyA->getNumDofs() + 6;
+  const int dof = m_bodyA->getLink(m_linkA).m_dofOffset;
+  row.m_deltaVelAindex = m_bodyA->getCompanionId();
+  if (row.m_deltaVelAindex < 0) {  // the first row of this body in this solve: its velocity-change slot
+    row.m_deltaVelAindex = data.m_deltaVelocities.size();
+    m_bodyA->setCompanionId(row.m_deltaVelAindex);
+    data.m_deltaVelocities.resize(data.m_deltaVelocities.size() + n);
+  }
+  row.m_jacAindex = data.m_jacobians.size();
+  data.m_jacobians.resize(data.m_jacobians.size() + n);
+  data.m_deltaVelocitiesUnitImpulse.resize(data.m_deltaVelocitiesUnitImpulse.size() + n);
+  const btScalar* jac = jacobianA(0);
+  const btScalar* response = inertia_->response(*m_bodyA, dof);
+  for (int i = 0; i < n; ++i) {
+    data.m_jacobians[row.m_jacAindex + i] = jac[i];
+    data.m_deltaVelocitiesUnitImpulse[row.m_jacAindex + i] = response[i];
+  }
+  const btScalar denom = response[6 + dof];  // J M^-1 J^T for J = e_dof
+  row.m_jacDiagABInv = denom > SIMD_EPSILON ? 1 / denom : 0;
+  const btScalar velocity = m_bodyA->getVelocityVector()[6 + dof];
+  row.m_friction = 0;
+  row.m_appliedImpulse = 0;
+  row.m_appliedPushImpulse = 0;
+  row.m_rhs = (v_target - velocity) * row.m_jacDiagABInv;
+  row.m_rhsPenetration = 0;
+  row.m_cfm = 0;
+  row.m_lowerLimit = -m_maxAppliedImpulse;
+  row.m_upperLimit = m_maxAppliedImpulse;
+  (void)info;
 }
 
 }  // namespace graspsim

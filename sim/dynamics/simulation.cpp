@@ -94,6 +94,7 @@ struct Simulation::Impl {
   std::vector<RigidGroup> groups;            // [0] = base
   std::vector<int> group_of_link;            // model link -> group
   std::vector<int> mb_link_of_q;             // q index -> multibody link, -1 if locked
+  JointSpaceInertia inertia;  // shared by the motors (joint_space_inertia.h)
   std::vector<JointMotor*> motor_of_q;
   struct Target {
     double q = 0, qdot = 0, effort = 0, kp = 0.2;
@@ -342,7 +343,7 @@ struct Simulation::Impl {
         constraints.emplace_back(new btMultiBodyJointLimitConstraint(multibody.get(), link, joint.lower, joint.upper));
         world->addMultiBodyConstraint(constraints.back().get());
       }
-      auto* motor = new JointMotor(multibody.get(), link);
+      auto* motor = new JointMotor(multibody.get(), link, &inertia);
       constraints.emplace_back(motor);
       world->addMultiBodyConstraint(motor);
       motor_of_q[qi] = motor;

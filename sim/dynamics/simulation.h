@@ -15,11 +15,12 @@
 //    between the multibody and itself, so each of its rows makes six passes over the
 //    multibody's velocities per iteration (a dot product and two updates, for body A and again
 //    for B); the simulator's JointMotor (joint_motor.h) and MotorRowSolver (motor_row_solver.h)
-//    solve the same rows with one pass. Object hulls with many vertices find GJK's support
-//    points by walking their edges (hull_shape.h). Each part is tested against the Bullet class
-//    it replaces (tests/physics/bullet_parts_test.cpp). Seed-104 drawer replay: 5.5x -> 8.8x
-//    real time with the same final cup pose to the last bit; the spray bottle's 3.9x -> 6.8x,
-//    its final pose 0.6 mm apart (the motor rows now come first in each iteration).
+//    solve the same rows with one pass, and take the rows' responses to unit impulses from one
+//    inverse joint-space inertia per step (joint_space_inertia.h) instead of an articulated-body
+//    pass per motor. Object hulls with many vertices find GJK's support points by walking their
+//    edges (hull_shape.h). Each part is tested against the Bullet code it replaces
+//    (tests/physics/bullet_parts_test.cpp). Seed-104 drawer replay: 5.5x -> 9.1x real time, the
+//    final cup pose within 1 mm; the spray bottle's 3.9x -> 6.5x.
 //    2 ms steps would halve the cost and kept the lift tests' verdicts (spray bottle held,
 //    open, one finger, 20x heavier; wok held), with twice the tracking error (2 mrad) and
 //    ~1.5x the hold slip: not taken, the notes' 1 ms stays.

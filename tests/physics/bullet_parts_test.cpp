@@ -19,6 +19,7 @@
 
 #include "dynamics/hull_shape.h"
 #include "dynamics/joint_motor.h"
+#include "dynamics/joint_space_inertia.h"
 #include "dynamics/motor_row_solver.h"
 
 namespace {
@@ -69,6 +70,51 @@ TEST(HullShape, SupportPointsAreTheScansOnes) {
   EXPECT_EQ(walk.getShapeType(), CUSTOM_CONVEX_SHAPE_TYPE);
 }
 
+// A fixed-base tree of seven links: revolute joints about oblique axes, a prismatic joint, two
+// branches, unequal masses and inertias, at random configurations.
+TEST(JointSpaceInertia, ColumnsAreBulletsUnitImpulseResponses) {
+  btMultiBody body(7, 3.0, btVector3(0.1, 0.1, 0.1), true, false);
+  const int parent[7] = {-1, 0, 1, 1, 3, 0, 5};
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  auto vec = [&](double s) { return btVector3(s * u(rng), s * u(rng), s * u(rng)); };
+  for (int i = 0; i < 7; ++i) {
+    const double mass = 0.2 + std::abs(u(rng));
+    const btVector3 inertia(0.002 + 0.01 * std::abs(u(rng)), 0.002 + 0.01 * std::abs(u(rng)), 0.002 + 0.01 * std::abs(u(rng)));
+    const btQuaternion rot(vec(1.0).normalized(), 0.7 * u(rng));
+    const btVector3 axis = vec(1.0).normalized();
+    if (i == 2)
+      body.setupPrismatic(i, mass, inertia, parent[i], rot, axis, vec(0.1), vec(0.05), true);
+    else
+      body.setupRevolute(i, mass, inertia, parent[i], rot, axis, vec(0.1), vec(0.05), true);
+  }
+  body.finalizeMultiDof();
+  ASSERT_TRUE(JointSpaceInertia::supports(body));
+  JointSpaceInertia inertia;
+  btAlignedObjectArray<btScalar> r;
+  btAlignedObjectArray<btVector3> v;
+  btAlignedObjectArray<btMatrix3x3> m;
+  const int n = body.getNumDofs();
+  double largest = 0.0, norm = 0.0;
+  for (int trial = 0; trial < 5; ++trial) {
+    for (int i = 0; i < 7; ++i) body.setJointPos(i, 2.0 * u(rng));
+    // Bullet's response needs the articulated-body quantities of this configuration.
+    body.computeAccelerationsArticulatedBodyAlgorithmMultiDof(1e-3, r, v, m, false, false, false);
+    for (int k = 0; k < n; ++k) {
+      std::vector<btScalar> impulse(6 + n, 0.0), expected(6 + n, 0.0);
+      impulse[6 + k] = 1.0;
+      body.calcAccelerationDeltasMultiDof(impulse.data(), expected.data(), r, v);
+      const btScalar* got = inertia.response(body, k);
+      for (int i = 0; i < 6 + n; ++i) {
+        largest = std::max(largest, std::abs(got[i] - expected[i]));
+        norm = std::max(norm, std::abs(expected[i]));
+      }
+    }
+  }
+  EXPECT_GT(norm, 1.0);
+  EXPECT_LT(largest, 1e-9 * norm);
+}
+
 // A fixed-base chain of four 1 kg links on revolute joints about y, in its own world.
 struct Chain {
   btDefaultCollisionConfiguration config;
@@ -78,6 +124,7 @@ struct Chain {
   std::unique_ptr<btMultiBodyDynamicsWorld> world;
   std::unique_ptr<btMultiBody> body;
   std::vector<std::unique_ptr<btMultiBodyJointMotor>> motors;
+  JointSpaceInertia inertia;  // the responses of our motors' rows
   btSphereShape ball{0.01};
   std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;  // Bullet solves only constraints of links with colliders
 
@@ -106,7 +153,7 @@ struct Chain {
       body->getLink(i).m_collider = colliders.back().get();
     }
     for (int i = 0; i < n; ++i) {
-      motors.emplace_back(ours ? new JointMotor(body.get(), i) : new btMultiBodyJointMotor(body.get(), i, 0, 0.0, 0.0));
+      motors.emplace_back(ours ? new JointMotor(body.get(), i, &inertia) : new btMultiBodyJointMotor(body.get(), i, 0, 0.0, 0.0));
       world->addMultiBodyConstraint(motors.back().get());
     }
   }
@@ -139,8 +186,8 @@ TEST(MotorRowSolver, MatchesBulletsMotorsAndSolver) {
     }
     saturated = std::max(saturated, std::abs(bullet.motors[0]->getAppliedImpulse(0)) / 2e-3);
   }
-  // The same rows in the same order: only the summation order of the multibody's velocity change
-  // differs, a few ulps per step.
+  // The same rows in the same order; the responses come from M^-1 instead of articulated-body
+  // passes and the multibody's velocity change is summed in another order: rounding only.
   EXPECT_LT(largest, 1e-9);
   EXPECT_NEAR(saturated, 1.0, 1e-12);  // the 2 N m bound was reached, so clamping was compared too
   EXPECT_GT(std::abs(bullet.body->getJointPos(3)), 1e-3);  // the chain moved
