@@ -8,6 +8,7 @@ add_library(graspsim_sim SHARED
   dynamics/mass_properties.cpp
   dynamics/convex_decomposition.cpp
   dynamics/hull_shape.cpp
+  dynamics/joint_limit.cpp
   dynamics/joint_motor.cpp
   dynamics/joint_space_inertia.cpp
   dynamics/simulation.cpp

@@ -7,7 +7,8 @@
 namespace graspsim {
 
 JointMotor::JointMotor(btMultiBody* body, int link, JointSpaceInertia* inertia)
-    : btMultiBodyJointMotor(body, link, 0, 0.0, 0.0), inertia_(inertia) {
+    : btMultiBodyJointMotor(body, link, 0, 0.0, 0.0),
+      inertia_(inertia && JointSpaceInertia::supports(*body) ? inertia : nullptr) {
   m_bodyB = nullptr;  // the Jacobian size then covers body A only (allocateJacobiansMultiDof)
   m_linkB = -1;
   btSolverBody& none = no_body_.expandNonInitializing();
@@ -35,8 +36,8 @@ void JointMotor::createConstraintRows(btMultiBodyConstraintArray& rows, btMultiB
   v_target = btMin(btMax(v_target, -m_rhsClamp), m_rhsClamp);
 
   btMultiBodySolverConstraint& row = rows.expandNonInitializing();
-  if (inertia_ && JointSpaceInertia::supports(*m_bodyA)) {
-    fillRow(row, data, info, v_target);
+  if (inertia_) {
+    fillRow(row, data, v_target);
   } else {
     const btVector3 zero(0, 0, 0);
     btAlignedObjectArray<btSolverBody>* pool = data.m_solverBodyPool;
@@ -64,43 +65,12 @@ void JointMotor::createConstraintRows(btMultiBodyConstraintArray& rows, btMultiB
   }
 }
 
-void JointMotor::fillRow(btMultiBodySolverConstraint& row, btMultiBodyJacobianData& data, const btContactSolverInfo& info,
-                         btScalar v_target) {
-  // What fillMultiBodyConstraint does for this row (a unit Jacobian on body A, no body B, no
-  // position error), with the response taken from the shared inverse inertia.
-  row.m_multiBodyA = m_bodyA;
-  row.m_multiBodyB = nullptr;
-  row.m_linkA = m_linkA;
-  row.m_linkB = -1;
-  const int n = m_bodyA->getNumDofs() + 6;
-  const int dof = m_bodyA->getLink(m_linkA).m_dofOffset;
-  row.m_deltaVelAindex = m_bodyA->getCompanionId();
-  if (row.m_deltaVelAindex < 0) {  // the first row of this body in this solve: its velocity-change slot
-    row.m_deltaVelAindex = data.m_deltaVelocities.size();
-    m_bodyA->setCompanionId(row.m_deltaVelAindex);
-    data.m_deltaVelocities.resize(data.m_deltaVelocities.size() + n);
-  }
-  row.m_jacAindex = data.m_jacobians.size();
-  data.m_jacobians.resize(data.m_jacobians.size() + n);
-  data.m_deltaVelocitiesUnitImpulse.resize(data.m_deltaVelocitiesUnitImpulse.size() + n);
-  const btScalar* jac = jacobianA(0);
-  const btScalar* response = inertia_->response(*m_bodyA, dof);
-  for (int i = 0; i < n; ++i) {
-    data.m_jacobians[row.m_jacAindex + i] = jac[i];
-    data.m_deltaVelocitiesUnitImpulse[row.m_jacAindex + i] = response[i];
-  }
-  const btScalar denom = response[6 + dof];  // J M^-1 J^T for J = e_dof
-  row.m_jacDiagABInv = denom > SIMD_EPSILON ? 1 / denom : 0;
-  const btScalar velocity = m_bodyA->getVelocityVector()[6 + dof];
-  row.m_friction = 0;
-  row.m_appliedImpulse = 0;
-  row.m_appliedPushImpulse = 0;
+void JointMotor::fillRow(btMultiBodySolverConstraint& row, btMultiBodyJacobianData& data, btScalar v_target) {
+  // fillMultiBodyConstraint's right-hand side for a velocity target without position error.
+  const btScalar velocity = fillJointRow(row, data, *m_bodyA, m_linkA, 1, *inertia_);
   row.m_rhs = (v_target - velocity) * row.m_jacDiagABInv;
-  row.m_rhsPenetration = 0;
-  row.m_cfm = 0;
   row.m_lowerLimit = -m_maxAppliedImpulse;
   row.m_upperLimit = m_maxAppliedImpulse;
-  (void)info;
 }
 
 }  // namespace graspsim

@@ -35,14 +35,13 @@ class JointMotor : public btMultiBodyJointMotor {
                             const btContactSolverInfo& info) override;
 
  private:
-  void fillRow(btMultiBodySolverConstraint& row, btMultiBodyJacobianData& data, const btContactSolverInfo& info,
-               btScalar v_target);
+  void fillRow(btMultiBodySolverConstraint& row, btMultiBodyJacobianData& data, btScalar v_target);
 
   // Bullet's row filling reads body B from the solver's body pool whenever B is not a
   // multibody. It gets this pool of one empty, immovable body to read; the finished row then
   // names no body B at all, so the solver never touches one.
   btAlignedObjectArray<btSolverBody> no_body_;
-  JointSpaceInertia* inertia_;
+  JointSpaceInertia* inertia_;  // null: Bullet's fill (a body JointSpaceInertia does not support)
 };
 
 }  // namespace graspsim

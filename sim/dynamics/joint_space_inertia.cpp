@@ -80,4 +80,39 @@ void JointSpaceInertia::compute(const btMultiBody& body) {
   valid_ = true;
 }
 
+btScalar fillJointRow(btMultiBodySolverConstraint& row, btMultiBodyJacobianData& data, btMultiBody& body, int link,
+                      btScalar sign, JointSpaceInertia& inertia) {
+  row.m_multiBodyA = &body;
+  row.m_multiBodyB = nullptr;
+  row.m_linkA = link;
+  row.m_linkB = -1;
+  row.m_solverBodyIdA = -1;  // body A is the multibody
+  row.m_solverBodyIdB = -1;  // no body B
+  const int n = body.getNumDofs() + 6;
+  const int dof = body.getLink(link).m_dofOffset;
+  row.m_deltaVelAindex = body.getCompanionId();
+  if (row.m_deltaVelAindex < 0) {  // the body's first row in this solve: its velocity-change slot
+    row.m_deltaVelAindex = data.m_deltaVelocities.size();
+    body.setCompanionId(row.m_deltaVelAindex);
+    data.m_deltaVelocities.resize(data.m_deltaVelocities.size() + n);
+  }
+  row.m_jacAindex = data.m_jacobians.size();
+  data.m_jacobians.resize(data.m_jacobians.size() + n);
+  data.m_deltaVelocitiesUnitImpulse.resize(data.m_deltaVelocitiesUnitImpulse.size() + n);
+  const btScalar* response = inertia.response(body, dof);
+  for (int i = 0; i < n; ++i) {
+    data.m_jacobians[row.m_jacAindex + i] = 0;
+    data.m_deltaVelocitiesUnitImpulse[row.m_jacAindex + i] = sign * response[i];
+  }
+  data.m_jacobians[row.m_jacAindex + 6 + dof] = sign;
+  const btScalar denom = response[6 + dof];  // J M^-1 J^T for J = +-e_dof
+  row.m_jacDiagABInv = denom > SIMD_EPSILON ? 1 / denom : 0;
+  row.m_friction = 0;
+  row.m_appliedImpulse = 0;
+  row.m_appliedPushImpulse = 0;
+  row.m_rhsPenetration = 0;
+  row.m_cfm = 0;
+  return sign * body.getVelocityVector()[6 + dof];
+}
+
 }  // namespace graspsim

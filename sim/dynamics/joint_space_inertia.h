@@ -13,6 +13,7 @@
 // Bullet-level helper for JointMotor (joint_motor.h); nothing outside sim/dynamics uses it.
 
 #include <BulletDynamics/Featherstone/btMultiBody.h>
+#include <BulletDynamics/Featherstone/btMultiBodyConstraint.h>
 
 #include <vector>
 
@@ -35,5 +36,13 @@ class JointSpaceInertia {
   std::vector<btScalar> columns_;   // column-major, (6 + n) x n
   bool valid_ = false;
 };
+
+/// Fills the solver row of a one-dof joint constraint on `link` of `body` with Jacobian
+/// `sign` * e_dof and no body B: the solver's slots, the Jacobian, the response from `inertia`
+/// and the effective mass, what Bullet's fillMultiBodyConstraint does for such a row. The
+/// caller sets the right-hand side, the bounds and the origin. Returns the row's velocity now
+/// (`sign` * the joint velocity).
+btScalar fillJointRow(btMultiBodySolverConstraint& row, btMultiBodyJacobianData& data, btMultiBody& body, int link,
+                      btScalar sign, JointSpaceInertia& inertia);
 
 }  // namespace graspsim

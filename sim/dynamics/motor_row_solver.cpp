@@ -2,7 +2,6 @@
 
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 
-#include "dynamics/joint_motor.h"
 
 namespace graspsim {
 
@@ -17,13 +16,13 @@ btScalar MotorRowSolver::solveGroupCacheFriendlyIterations(btCollisionObject** b
   int kept = 0;
   for (int i = 0; i < rows.size(); ++i) {
     btMultiBodySolverConstraint& c = rows[i];
+    // A row on one joint of one multibody: one non-zero Jacobian entry (+-1 for JointMotor and
+    // JointLimit rows), no body B.
     int dof = -1;
-    if (c.m_multiBodyA && !c.m_multiBodyB && dynamic_cast<JointMotor*>(c.m_orgConstraint)) {
+    if (c.m_multiBodyA && !c.m_multiBodyB) {
       const int n = c.m_multiBodyA->getNumDofs() + 6;
-      for (int k = 0; k < n; ++k)
-        if (m_data.m_jacobians[c.m_jacAindex + k] != 0) {
-          dof = dof < 0 ? k : -2;  // more than one entry: not a plain motor row after all
-        }
+      for (int k = 0; k < n && dof != -2; ++k)
+        if (m_data.m_jacobians[c.m_jacAindex + k] != 0) dof = dof < 0 ? k : -2;
     }
     if (dof >= 0) {
       motor_rows_.push_back(c);
@@ -64,9 +63,11 @@ btScalar MotorRowSolver::solveSingleIteration(int iteration, btCollisionObject**
 }
 
 btScalar MotorRowSolver::resolveMotorRow(btMultiBodySolverConstraint& c, int dof) const {
-  // The row's velocity is the one entry of the accumulated velocity change its Jacobian picks.
+  // The row's velocity change is the one entry of the accumulated velocity change its Jacobian
+  // picks (times that entry).
   btScalar impulse = c.m_rhs - btScalar(c.m_appliedImpulse) * c.m_cfm;
-  impulse -= m_data.m_deltaVelocities[c.m_deltaVelAindex + dof] * c.m_jacDiagABInv;
+  const btScalar jac = m_data.m_jacobians[c.m_jacAindex + dof];
+  impulse -= jac * m_data.m_deltaVelocities[c.m_deltaVelAindex + dof] * c.m_jacDiagABInv;
   const btScalar sum = btScalar(c.m_appliedImpulse) + impulse;
   if (sum < c.m_lowerLimit) {
     impulse = c.m_lowerLimit - c.m_appliedImpulse;

@@ -1,15 +1,16 @@
 #pragma once
-// MotorRowSolver: Bullet's multibody solver with a short path for joint-motor rows.
+// MotorRowSolver: Bullet's multibody solver with a short path for single-joint rows.
 //
-// A joint motor's row has a Jacobian with one non-zero entry (1 at the joint's dof), but the
+// A joint motor's or joint limit's row has a Jacobian with one non-zero entry (+-1 at the joint's
+// dof), but the
 // generic row update reads the whole delta-velocity vector to take its dot product, and adds
 // the row's response to two copies of the velocity change in every iteration (the solver's
 // and, because Bullet updates velocities during the iterations, the multibody's own). Here a
-// JointMotor row reads its one entry and updates the solver's copy only; the multibody's copy
-// gets each motor row's total impulse once, after the last iteration. Rows, bounds and the
-// iteration count are Bullet's; the motor rows are solved first in each iteration (they used
-// to come right after the rigid-body rows, with the joint limits), alternating their order
-// between iterations as Bullet does.
+// row with one Jacobian entry and no body B (JointMotor, JointLimit) reads that entry and
+// updates the solver's copy only; the multibody's copy gets each such row's total impulse once,
+// after the last iteration. Rows, bounds and the iteration count are Bullet's; these rows are
+// solved first in each iteration (they used to come right after the rigid-body rows),
+// alternating their order between iterations as Bullet does.
 //
 // Bullet-level helper for Simulation (simulation.cpp); nothing outside sim/dynamics uses it.
 
@@ -31,7 +32,7 @@ class MotorRowSolver : public btMultiBodyConstraintSolver {
  private:
   btScalar resolveMotorRow(btMultiBodySolverConstraint& row, int dof) const;
 
-  btMultiBodyConstraintArray motor_rows_;  // this step's JointMotor rows, out of the non-contact list
+  btMultiBodyConstraintArray motor_rows_;  // this step's single-joint rows, out of the non-contact list
   std::vector<int> motor_dof_;             // the non-zero Jacobian entry of each
 };
 

@@ -16,6 +16,7 @@
 
 #include "core/error.h"
 #include "dynamics/hull_shape.h"
+#include "dynamics/joint_limit.h"
 #include "dynamics/joint_motor.h"
 #include "dynamics/mass_properties.h"
 #include "dynamics/motor_row_solver.h"
@@ -340,7 +341,10 @@ struct Simulation::Impl {
       if (link < 0) continue;
       const Joint& joint = m.joints[m.q_joints[qi]];
       if (joint.type != JointType::Continuous) {
-        constraints.emplace_back(new btMultiBodyJointLimitConstraint(multibody.get(), link, joint.lower, joint.upper));
+        if (JointSpaceInertia::supports(*multibody))
+          constraints.emplace_back(new JointLimit(multibody.get(), link, joint.lower, joint.upper, &inertia));
+        else
+          constraints.emplace_back(new btMultiBodyJointLimitConstraint(multibody.get(), link, joint.lower, joint.upper));
         world->addMultiBodyConstraint(constraints.back().get());
       }
       auto* motor = new JointMotor(multibody.get(), link, &inertia);

@@ -11,16 +11,16 @@
 //    finger grasps with this combination: hold slip 0.1-0.35 mm where 1/240 s gave 1.4-2.7 mm,
 //    and 100 iterations at 1/240 s were not better. 1 kHz also resolves the fingers' 0.5 kg
 //    links against 60-120 N m arm motors without stiffness trouble. No substeps.
-//    Cost: the solver's rows are most of a replay. Bullet's own joint motor is a constraint
-//    between the multibody and itself, so each of its rows makes six passes over the
-//    multibody's velocities per iteration (a dot product and two updates, for body A and again
-//    for B); the simulator's JointMotor (joint_motor.h) and MotorRowSolver (motor_row_solver.h)
-//    solve the same rows with one pass, and take the rows' responses to unit impulses from one
-//    inverse joint-space inertia per step (joint_space_inertia.h) instead of an articulated-body
-//    pass per motor. Object hulls with many vertices find GJK's support points by walking their
-//    edges (hull_shape.h). Each part is tested against the Bullet code it replaces
-//    (tests/physics/bullet_parts_test.cpp). Seed-104 drawer replay: 5.5x -> 9.1x real time, the
-//    final cup pose within 1 mm; the spray bottle's 3.9x -> 6.5x.
+//    Cost: the solver's rows are most of a replay. Bullet's joint motors and joint limits are
+//    constraints between the multibody and itself, so each of their rows makes six passes over
+//    the multibody's velocities per iteration (a dot product and two updates, for body A and
+//    again for B) and one articulated-body pass in its setup. The simulator's JointMotor
+//    (joint_motor.h), JointLimit (joint_limit.h) and MotorRowSolver (motor_row_solver.h) solve
+//    the same rows with one pass, and take their responses to unit impulses from one inverse
+//    joint-space inertia per step (joint_space_inertia.h). Object hulls with many vertices find
+//    GJK's support points by walking their edges (hull_shape.h). Each part is tested against
+//    the Bullet code it replaces (tests/physics/bullet_parts_test.cpp). Seed-104 drawer replay:
+//    5.5x -> 10.1x real time, the final cup pose within 1 mm; the spray bottle's 3.9x -> 7.5x.
 //    2 ms steps would halve the cost and kept the lift tests' verdicts (spray bottle held,
 //    open, one finger, 20x heavier; wok held), with twice the tracking error (2 mrad) and
 //    ~1.5x the hold slip: not taken, the notes' 1 ms stays.

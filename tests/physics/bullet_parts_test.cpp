@@ -1,12 +1,14 @@
-// The simulator's own Bullet parts against the Bullet classes they replace: HullShape's edge walk
-// against btConvexHullShape's scan, and JointMotor + MotorRowSolver against btMultiBodyJointMotor
-// + btMultiBodyConstraintSolver. Both replacements exist for speed only (their headers), so they
+// The simulator's own Bullet parts against the Bullet code they replace: HullShape's edge walk
+// against btConvexHullShape's scan, JointSpaceInertia against btMultiBody's articulated-body
+// responses, and JointMotor + JointLimit + MotorRowSolver against btMultiBodyJointMotor +
+// btMultiBodyJointLimitConstraint + btMultiBodyConstraintSolver. Both replacements exist for speed only (their headers), so they
 // must give the same answers.
 
 #include <BulletCollision/CollisionShapes/btConvexHullShape.h>
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+#include <BulletDynamics/Featherstone/btMultiBodyJointLimitConstraint.h>
 #include <BulletDynamics/Featherstone/btMultiBodyJointMotor.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 #include <btBulletDynamicsCommon.h>
@@ -18,6 +20,7 @@
 #include <vector>
 
 #include "dynamics/hull_shape.h"
+#include "dynamics/joint_limit.h"
 #include "dynamics/joint_motor.h"
 #include "dynamics/joint_space_inertia.h"
 #include "dynamics/motor_row_solver.h"
@@ -124,6 +127,7 @@ struct Chain {
   std::unique_ptr<btMultiBodyDynamicsWorld> world;
   std::unique_ptr<btMultiBody> body;
   std::vector<std::unique_ptr<btMultiBodyJointMotor>> motors;
+  std::vector<std::unique_ptr<btMultiBodyConstraint>> limits;
   JointSpaceInertia inertia;  // the responses of our motors' rows
   btSphereShape ball{0.01};
   std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;  // Bullet solves only constraints of links with colliders
@@ -152,6 +156,12 @@ struct Chain {
       world->addCollisionObject(colliders.back().get());
       body->getLink(i).m_collider = colliders.back().get();
     }
+    // Joints 1-3 stop at +-0.5 rad; the motors drive them to +-0.8 against the stops.
+    for (int i = 1; i < n; ++i) {
+      limits.emplace_back(ours ? static_cast<btMultiBodyConstraint*>(new JointLimit(body.get(), i, -0.5, 0.5, &inertia))
+                               : new btMultiBodyJointLimitConstraint(body.get(), i, -0.5, 0.5));
+      world->addMultiBodyConstraint(limits.back().get());
+    }
     for (int i = 0; i < n; ++i) {
       motors.emplace_back(ours ? new JointMotor(body.get(), i, &inertia) : new btMultiBodyJointMotor(body.get(), i, 0, 0.0, 0.0));
       world->addMultiBodyConstraint(motors.back().get());
@@ -159,6 +169,7 @@ struct Chain {
   }
   ~Chain() {
     for (auto& m : motors) world->removeMultiBodyConstraint(m.get());
+    for (auto& l : limits) world->removeMultiBodyConstraint(l.get());
     for (auto& c : colliders) world->removeCollisionObject(c.get());
     world->removeMultiBody(body.get());
   }
@@ -167,16 +178,17 @@ struct Chain {
     for (int i = 0; i < 4; ++i) {
       motors[i]->setPositionTarget(0.8 * std::sin(2.0 * t + i), 0.2);
       motors[i]->setVelocityTarget(1.6 * std::cos(2.0 * t + i), 1.0);
-      // Joint 0 carries the chain against gravity with at most 2 N m: it saturates.
-      motors[i]->setMaxAppliedImpulse((i == 0 ? 2.0 : 50.0) * dt);
+      // Joint 0 carries the chain against gravity with at most 2 N m: it saturates. The others
+      // press against their stops with 5 N m.
+      motors[i]->setMaxAppliedImpulse((i == 0 ? 2.0 : 5.0) * dt);
     }
     world->stepSimulation(dt, 0, dt);
   }
 };
 
-TEST(MotorRowSolver, MatchesBulletsMotorsAndSolver) {
+TEST(MotorRowSolver, MatchesBulletsMotorsLimitsAndSolver) {
   Chain bullet(false), ours(true);
-  double largest = 0.0, saturated = 0.0;
+  double largest = 0.0, saturated = 0.0, deepest = 0.0;
   for (int k = 1; k <= 2000; ++k) {
     bullet.step(k * 1e-3);
     ours.step(k * 1e-3);
@@ -185,12 +197,15 @@ TEST(MotorRowSolver, MatchesBulletsMotorsAndSolver) {
       largest = std::max(largest, std::abs(ours.body->getJointVel(i) - bullet.body->getJointVel(i)));
     }
     saturated = std::max(saturated, std::abs(bullet.motors[0]->getAppliedImpulse(0)) / 2e-3);
+    for (int i = 1; i < 4; ++i) deepest = std::max(deepest, std::abs(bullet.body->getJointPos(i)) - 0.5);
   }
   // The same rows in the same order; the responses come from M^-1 instead of articulated-body
   // passes and the multibody's velocity change is summed in another order: rounding only.
   EXPECT_LT(largest, 1e-9);
   EXPECT_NEAR(saturated, 1.0, 1e-12);  // the 2 N m bound was reached, so clamping was compared too
   EXPECT_GT(std::abs(bullet.body->getJointPos(3)), 1e-3);  // the chain moved
+  EXPECT_GT(deepest, -1e-3);  // and the joints reached their stops, so the limit rows were compared
+  EXPECT_LT(deepest, 0.02);   // and held there
 }
 
 }  // namespace
