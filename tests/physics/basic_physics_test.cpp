@@ -5,6 +5,7 @@
 
 #include "dynamics/mass_properties.h"
 #include "dynamics/simulation.h"
+#include "scene/scene.h"
 #include "physics_util.h"
 
 namespace graspsim {
@@ -161,6 +162,40 @@ TEST(MassProperties, BoxMeshMatchesClosedForm) {
   EXPECT_LT((mp.inertia - ref.inertia).norm(), 1e-12);
   EXPECT_LT(mp.com.norm(), 1e-15);
 }
+
+// Every scene's target object, left alone in the simulator, rests on its support with its own
+// weight: the supports' normal forces add up to m g upward, and their magnitudes add up to about
+// that too. Support geometry that pinches the object shows up as large opposed normal forces:
+// the bike stand's blocks, when they touched the tyre on both sides, pressed it with 1.8-3.1 kN
+// (a 9 kg bike weighs 88 N) and their friction held the bike against the robot's lift. Averaged
+// over 0.1 s after 0.5 s of settling; 10 % covers the solver's residual at 50 iterations and the
+// vertical part of friction on sloping contacts, 50 % the sideways contacts of a leaning object.
+class SceneObject : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(SceneObject, RestsOnItsSupportWithItsWeight) {
+  const auto scene = loadScene(test::sourcePath(std::string("scenes/") + GetParam() + ".yaml"));
+  Simulation sim(*scene, scene->robot->model);
+  for (int k = 0; k < 500; ++k) ASSERT_EQ(sim.step(), SimStatus::Ok);
+  double up = 0.0, magnitude = 0.0;
+  const int n = 100;
+  for (int k = 0; k < n; ++k) {
+    ASSERT_EQ(sim.step(), SimStatus::Ok);
+    for (const ObjectContact& c : sim.objectContacts()) {
+      ASSERT_TRUE(c.link < 0) << "the robot touches the object at rest";
+      up += -c.n_W.z() * c.normal_force / n;  // the support pushes along -n (into the object)
+      magnitude += c.normal_force / n;
+    }
+  }
+  const double weight = scene->object.mass * 9.81;
+  RecordProperty("support_up_over_weight", std::to_string(up / weight));
+  RecordProperty("support_sum_over_weight", std::to_string(magnitude / weight));
+  EXPECT_NEAR(up, weight, 0.1 * weight);
+  EXPECT_LT(magnitude, 1.5 * weight);
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, SceneObject,
+                         ::testing::Values("kitchen_drawer_cup", "sideboard_wok", "sideboard_bowl_ketchup", "bike",
+                                           "compare_free", "compare_obstacle", "reference_can", "panda_table_mug"));
 
 }  // namespace
 }  // namespace graspsim
