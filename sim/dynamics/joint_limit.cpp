@@ -27,8 +27,6 @@ void JointLimit::createConstraintRows(btMultiBodyConstraintArray& rows, btMultiB
   const btScalar q = m_bodyA->getJointPos(m_linkA);
   setPosition(0, q - lower_);
   setPosition(1, upper_ - q);
-  const btMultibodyLink& l = m_bodyA->getLink(m_linkA);
-  const btQuaternion R = l.m_cachedWorldTransform.getRotation();
   for (int r = 0; r < 2; ++r) {
     const btScalar penetration = getPosition(r);
     if (penetration > 0) continue;  // inside the limits: no row
@@ -39,16 +37,6 @@ void JointLimit::createConstraintRows(btMultiBodyConstraintArray& rows, btMultiB
     row.m_orgDofIndex = r;
     row.m_lowerLimit = 0;
     row.m_upperLimit = m_maxAppliedImpulse;
-    // The joint axis in world, for the constraint force Bullet writes back to the link.
-    row.m_contactNormal2.setZero();
-    row.m_relpos2CrossNormal.setZero();
-    if (l.m_jointType == btMultibodyLink::ePrismatic) {
-      row.m_contactNormal1 = sign * quatRotate(R, l.m_axes[0].m_bottomVec);
-      row.m_relpos1CrossNormal.setZero();
-    } else {
-      row.m_contactNormal1.setZero();
-      row.m_relpos1CrossNormal = sign * quatRotate(R, l.m_axes[0].m_topVec);
-    }
     // Bullet's limit rule: push back the penetration by erp per step, and stop the approach.
     const btScalar erp = (!info.m_splitImpulse || penetration > info.m_splitImpulsePenetrationThreshold) ? info.m_erp : info.m_erp2;
     const btScalar push = -penetration * erp / info.m_timeStep * row.m_jacDiagABInv;

@@ -11,12 +11,11 @@
 // what is dropped only ever added zeros.
 //
 // The row's response to a unit impulse (column k of the inverse joint-space inertia) comes
-// from a JointSpaceInertia shared by the multibody's motors when one is given: one matrix per
-// step for all motors instead of one articulated-body pass each.
+// from a JointSpaceInertia shared by the multibody's motors and limits: one matrix per step for
+// all of them instead of one articulated-body pass each.
 //
 // Bullet-level helper for Simulation (simulation.cpp); nothing outside sim/dynamics uses it.
 
-#include <BulletDynamics/ConstraintSolver/btSolverBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyJointMotor.h>
 
 #include "dynamics/joint_space_inertia.h"
@@ -26,22 +25,16 @@ namespace graspsim {
 class JointMotor : public btMultiBodyJointMotor {
  public:
   /// A motor on the single degree of freedom of `link` (revolute or prismatic), starting limp
-  /// (impulse bound 0) with zero targets. `inertia` (may be null: Bullet's pass per row) is
-  /// shared by the body's motors and must outlive this one.
-  JointMotor(btMultiBody* body, int link, JointSpaceInertia* inertia = nullptr);
+  /// (impulse bound 0) with zero targets. `inertia` is shared by the body's motors and limits,
+  /// must support the body (JointSpaceInertia::supports) and must outlive this one.
+  JointMotor(btMultiBody* body, int link, JointSpaceInertia* inertia);
 
   int getIslandIdB() const override;
   void createConstraintRows(btMultiBodyConstraintArray& rows, btMultiBodyJacobianData& data,
                             const btContactSolverInfo& info) override;
 
  private:
-  void fillRow(btMultiBodySolverConstraint& row, btMultiBodyJacobianData& data, btScalar v_target);
-
-  // Bullet's row filling reads body B from the solver's body pool whenever B is not a
-  // multibody. It gets this pool of one empty, immovable body to read; the finished row then
-  // names no body B at all, so the solver never touches one.
-  btAlignedObjectArray<btSolverBody> no_body_;
-  JointSpaceInertia* inertia_;  // null: Bullet's fill (a body JointSpaceInertia does not support)
+  JointSpaceInertia* inertia_;
 };
 
 }  // namespace graspsim

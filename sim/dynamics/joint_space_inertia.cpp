@@ -112,6 +112,17 @@ btScalar fillJointRow(btMultiBodySolverConstraint& row, btMultiBodyJacobianData&
   row.m_appliedPushImpulse = 0;
   row.m_rhsPenetration = 0;
   row.m_cfm = 0;
+  const btMultibodyLink& l = body.getLink(link);
+  const btQuaternion R = l.m_cachedWorldTransform.getRotation();
+  row.m_contactNormal2.setZero();
+  row.m_relpos2CrossNormal.setZero();
+  if (l.m_jointType == btMultibodyLink::ePrismatic) {
+    row.m_contactNormal1 = sign * quatRotate(R, l.m_axes[0].m_bottomVec);
+    row.m_relpos1CrossNormal.setZero();
+  } else {
+    row.m_contactNormal1.setZero();
+    row.m_relpos1CrossNormal = sign * quatRotate(R, l.m_axes[0].m_topVec);
+  }
   return sign * body.getVelocityVector()[6 + dof];
 }
 

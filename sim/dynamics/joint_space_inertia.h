@@ -38,9 +38,10 @@ class JointSpaceInertia {
 };
 
 /// Fills the solver row of a one-dof joint constraint on `link` of `body` with Jacobian
-/// `sign` * e_dof and no body B: the solver's slots, the Jacobian, the response from `inertia`
-/// and the effective mass, what Bullet's fillMultiBodyConstraint does for such a row. The
-/// caller sets the right-hand side, the bounds and the origin. Returns the row's velocity now
+/// `sign` * e_dof and no body B: the solver's slots, the Jacobian, the response from `inertia`,
+/// the effective mass (what Bullet's fillMultiBodyConstraint does for such a row) and the joint
+/// axis in world that Bullet's write-back turns into the link's constraint force. The caller
+/// sets the right-hand side, the bounds and the origin. Returns the row's velocity now
 /// (`sign` * the joint velocity).
 btScalar fillJointRow(btMultiBodySolverConstraint& row, btMultiBodyJacobianData& data, btMultiBody& body, int link,
                       btScalar sign, JointSpaceInertia& inertia);

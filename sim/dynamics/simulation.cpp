@@ -4,8 +4,6 @@
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
-#include <BulletDynamics/Featherstone/btMultiBodyJointLimitConstraint.h>
-#include <BulletDynamics/Featherstone/btMultiBodyJointMotor.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 #include <LinearMath/btConvexHullComputer.h>
 
@@ -282,6 +280,8 @@ struct Simulation::Impl {
       mb_link_of_q[joint.q_index] = g.mb_link;
     }
     multibody->finalizeMultiDof();
+    // A fixed base and no kinematic links: what the joints' rows need (joint_space_inertia.h).
+    if (!JointSpaceInertia::supports(*multibody)) throw Error("Simulation", "the robot's multibody must have a fixed base");
     multibody->setLinearDamping(0.0);
     multibody->setAngularDamping(0.0);
     multibody->setHasSelfCollision(false);
@@ -341,10 +341,7 @@ struct Simulation::Impl {
       if (link < 0) continue;
       const Joint& joint = m.joints[m.q_joints[qi]];
       if (joint.type != JointType::Continuous) {
-        if (JointSpaceInertia::supports(*multibody))
-          constraints.emplace_back(new JointLimit(multibody.get(), link, joint.lower, joint.upper, &inertia));
-        else
-          constraints.emplace_back(new btMultiBodyJointLimitConstraint(multibody.get(), link, joint.lower, joint.upper));
+        constraints.emplace_back(new JointLimit(multibody.get(), link, joint.lower, joint.upper, &inertia));
         world->addMultiBodyConstraint(constraints.back().get());
       }
       auto* motor = new JointMotor(multibody.get(), link, &inertia);

@@ -1,8 +1,8 @@
 // The simulator's own Bullet parts against the Bullet code they replace: HullShape's edge walk
 // against btConvexHullShape's scan, JointSpaceInertia against btMultiBody's articulated-body
 // responses, and JointMotor + JointLimit + MotorRowSolver against btMultiBodyJointMotor +
-// btMultiBodyJointLimitConstraint + btMultiBodyConstraintSolver. Both replacements exist for speed only (their headers), so they
-// must give the same answers.
+// btMultiBodyJointLimitConstraint + btMultiBodyConstraintSolver. They exist for speed only (their
+// headers), so they must give the same answers.
 
 #include <BulletCollision/CollisionShapes/btConvexHullShape.h>
 #include <BulletDynamics/Featherstone/btMultiBody.h>
@@ -132,9 +132,8 @@ struct Chain {
   btSphereShape ball{0.01};
   std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;  // Bullet solves only constraints of links with colliders
 
-  // ours: JointMotor, JointLimit and MotorRowSolver instead of Bullet's classes; shared_inertia:
-  // the motors take their responses from the JointSpaceInertia (else Bullet's row fill).
-  explicit Chain(bool ours, bool shared_inertia = true) {
+  // ours: JointMotor, JointLimit and MotorRowSolver instead of Bullet's classes.
+  explicit Chain(bool ours) {
     solver = ours ? std::make_unique<MotorRowSolver>() : std::make_unique<btMultiBodyConstraintSolver>();
     world = std::make_unique<btMultiBodyDynamicsWorld>(&dispatcher, &broadphase, solver.get(), &config);
     world->setGravity(btVector3(0, 0, -9.81));
@@ -165,8 +164,7 @@ struct Chain {
       world->addMultiBodyConstraint(limits.back().get());
     }
     for (int i = 0; i < n; ++i) {
-      motors.emplace_back(ours ? new JointMotor(body.get(), i, shared_inertia ? &inertia : nullptr)
-                               : new btMultiBodyJointMotor(body.get(), i, 0, 0.0, 0.0));
+      motors.emplace_back(ours ? new JointMotor(body.get(), i, &inertia) : new btMultiBodyJointMotor(body.get(), i, 0, 0.0, 0.0));
       world->addMultiBodyConstraint(motors.back().get());
     }
   }
@@ -190,17 +188,15 @@ struct Chain {
 };
 
 TEST(MotorRowSolver, MatchesBulletsMotorsLimitsAndSolver) {
-  Chain bullet(false), ours(true), ours_bullet_fill(true, false);
+  Chain bullet(false), ours(true);
   double largest = 0.0, saturated = 0.0, deepest = 0.0;
   for (int k = 1; k <= 2000; ++k) {
     bullet.step(k * 1e-3);
     ours.step(k * 1e-3);
-    ours_bullet_fill.step(k * 1e-3);
-    for (const Chain* c : {&ours, &ours_bullet_fill})
-      for (int i = 0; i < 4; ++i) {
-        largest = std::max(largest, std::abs(c->body->getJointPos(i) - bullet.body->getJointPos(i)));
-        largest = std::max(largest, std::abs(c->body->getJointVel(i) - bullet.body->getJointVel(i)));
-      }
+    for (int i = 0; i < 4; ++i) {
+      largest = std::max(largest, std::abs(ours.body->getJointPos(i) - bullet.body->getJointPos(i)));
+      largest = std::max(largest, std::abs(ours.body->getJointVel(i) - bullet.body->getJointVel(i)));
+    }
     saturated = std::max(saturated, std::abs(bullet.motors[0]->getAppliedImpulse(0)) / 2e-3);
     for (int i = 1; i < 4; ++i) deepest = std::max(deepest, std::abs(bullet.body->getJointPos(i)) - 0.5);
   }

@@ -119,10 +119,6 @@ TEST(LiftTest, TwentyTimesHeavierDrops) {
   EXPECT_LT(v.rise_m, 0.05);
 }
 
-// kitchen_drawer_cup, end to end in the real scene (hollow cup in the drawer, counter above):
-// a hook of three fingers over the rim with no opposing thumb (the fixture's CloseHand left the
-// thumb in the air) is not a grasp — nothing squeezes the 3 mm wall, so the cup must stay in
-// the drawer. Data: tests/physics/data/kitchen_drawer_cup.no_thumb.plan.json (grasp_fixture.h).
 /// Replays a kitchen_drawer_cup plan of tests/physics/data (short hold) and expects the cup to
 /// stay in the drawer without the fingers sinking into it.
 LiftVerdict expectDrawerCupStays(const std::string& plan_file) {
@@ -136,6 +132,10 @@ LiftVerdict expectDrawerCupStays(const std::string& plan_file) {
   return v;
 }
 
+// kitchen_drawer_cup, end to end in the real scene (hollow cup in the drawer, counter above):
+// a hook of three fingers over the rim with no opposing thumb (the fixture's CloseHand left the
+// thumb in the air) is not a grasp — nothing squeezes the 3 mm wall, so the cup must stay in
+// the drawer. Data: tests/physics/data/kitchen_drawer_cup.no_thumb.plan.json (grasp_fixture.h).
 TEST(LiftTest, DrawerCupHookWithoutThumbDrops) { expectDrawerCupStays("kitchen_drawer_cup.no_thumb.plan.json"); }
 
 // kitchen_drawer_cup, a real Grasp-RRT plan (seed 104, provenance and contact forces in
