@@ -38,10 +38,11 @@ void JointLimit::createConstraintRows(btMultiBodyConstraintArray& rows, btMultiB
     row.m_lowerLimit = 0;
     row.m_upperLimit = m_maxAppliedImpulse;
     // Bullet's limit rule: push back the penetration by erp per step, and stop the approach.
-    const btScalar erp = (!info.m_splitImpulse || penetration > info.m_splitImpulsePenetrationThreshold) ? info.m_erp : info.m_erp2;
+    const bool combined = !info.m_splitImpulse || penetration > info.m_splitImpulsePenetrationThreshold;
+    const btScalar erp = combined ? info.m_erp : info.m_erp2;
     const btScalar push = -penetration * erp / info.m_timeStep * row.m_jacDiagABInv;
     const btScalar stop = -velocity * row.m_jacDiagABInv;
-    if (!info.m_splitImpulse || penetration > info.m_splitImpulsePenetrationThreshold) {
+    if (combined) {
       row.m_rhs = push + stop;
       row.m_rhsPenetration = 0;
     } else {

@@ -2,14 +2,13 @@
 
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 
-
 namespace graspsim {
 
 btScalar MotorRowSolver::solveGroupCacheFriendlyIterations(btCollisionObject** bodies, int num_bodies,
                                                            btPersistentManifold** manifolds, int num_manifolds,
                                                            btTypedConstraint** constraints, int num_constraints,
                                                            const btContactSolverInfo& info, btIDebugDraw* debug_draw) {
-  // Take the motor rows out of the non-contact list; Bullet's iterations see the rest.
+  // Take the single-joint rows out of the non-contact list; Bullet's iterations see the rest.
   motor_rows_.resize(0);
   motor_dof_.clear();
   btMultiBodyConstraintArray& rows = m_multiBodyNonContactConstraints;
