@@ -20,7 +20,8 @@
 //    joint-space inertia per step (joint_space_inertia.h). Object hulls with many vertices find
 //    GJK's support points by walking their edges (hull_shape.h). Each part is tested against
 //    the Bullet code it replaces (tests/physics/bullet_parts_test.cpp). Seed-104 drawer replay:
-//    5.5x -> 10.0x real time, the final cup pose within 1 mm; the spray bottle's 3.9x -> 7.4x (bench_sim, idle).
+//    5.5x -> 9.8x real time (bench_sim median of 3, idle), the final cup pose within 1 mm; the
+//    spray bottle's 3.9x -> 7.4x.
 //    2 ms steps would halve the cost and kept the lift tests' verdicts (spray bottle held,
 //    open, one finger, 20x heavier; wok held), with twice the tracking error (2 mrad) and
 //    ~1.5x the hold slip: not taken, the notes' 1 ms stays.
