@@ -40,6 +40,31 @@ TEST(GraspRrtContract, CompareFreeWithinAnIterationBudget) {
   expectValidPlan(scene, planGraspRrt(scene, budget(4000), 2));
 }
 
+// The default scene (Table I rows 1-2): the cup 10 mm from the drawer's side wall. Beyond the
+// shared contract, every waypoint stays within the joint limits and every contact lies on the
+// cup: contacts are the closest points of the object surface, so their distance from it is only
+// the rounding of that query (1e-6 m is a thousandth of the 1 mm that would put a finger off).
+TEST(GraspRrtContract, KitchenDrawerCupWithinAnIterationBudget) {
+  const auto scene = loadScene(sourcePath("scenes/kitchen_drawer_cup.yaml"));
+  const Plan plan = planGraspRrt(scene, budget(3000), 4);
+  expectValidPlan(scene, plan);
+  if (HasFatalFailure()) return;
+  const Eigen::VectorXd lo = scene->robot->model.lowerLimits(), hi = scene->robot->model.upperLimits();
+  const JointGroup& g = scene->robot->requireGroup(plan.arms[0].group, "t");
+  for (const Eigen::VectorXd& q : plan.arms[0].path)
+    for (int i = 0; i < g.size(); ++i) {
+      EXPECT_GE(q[i], lo[g.q_indices[i]]) << plan.arms[0].joint_names[i];
+      EXPECT_LE(q[i], hi[g.q_indices[i]]) << plan.arms[0].joint_names[i];
+    }
+  CollisionWorld world(scene);
+  for (const PlanContact& c : plan.grasp.contacts)
+    EXPECT_LT(std::abs(world.closestObjectPoint(c.p).distance), 1e-6) << c.link << " is off the cup";
+  const Plan again = planGraspRrt(scene, budget(3000), 4);
+  ASSERT_EQ(again.arms.size(), 1u);
+  EXPECT_EQ(again.arms[0].path, plan.arms[0].path) << "same seed and iteration budget, same plan";
+  EXPECT_EQ(again.grasp.quality, plan.grasp.quality);
+}
+
 TEST(GraspRrtContract, SameSeedSamePlan) {
   const auto scene = loadScene(sourcePath("scenes/reference_can.yaml"));
   const Plan a = planGraspRrt(scene, budget(3000), 7), b = planGraspRrt(scene, budget(3000), 7);
