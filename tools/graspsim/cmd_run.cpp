@@ -86,6 +86,7 @@ int runRun(const RunOptions& o) {
   f << verdictToJson(v) << '\n';
   std::cout << "simulate: " << (v.held ? "HELD" : "DROPPED") << " (" << v.reason << ", rise " << v.rise_m << " m, slip " << v.slip_m
             << " m) -> " << verdict_file << '\n';
+  std::cout.flush();  // the frame writer reports on stderr: keep the lines in order when piped
   if (!o.frames.dir.empty()) writeReplayFrames(*scene, v, o.frames, "run");
   return v.held ? 0 : 1;
 }
