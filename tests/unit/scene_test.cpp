@@ -68,6 +68,31 @@ TEST_P(EveryScene, LoadsWithAFreeStartAndARestingObject) {
 
 INSTANTIATE_TEST_SUITE_P(Scenes, EveryScene, ::testing::ValuesIn(kScenes));
 
+// kitchen_drawer_cup as the shared scenes.md fixes it (the numbers that decide whether the
+// planner finds grasps): the cup 10 mm from the inner right wall and 28 mm from the inner front
+// wall, 60 mm walls (tops at z = 0.78, 50 mm below the rim), the counter front at y = 0.70 so
+// that the drawer is open from above for y in [0.412, 0.70]. 0.1 mm: the mesh is written to
+// micrometres, the cup's rim is a 64-gon (inscribed radius 0.045 cos(pi / 64) = 0.04495).
+TEST(KitchenDrawerCup, GeometryAsSpecified) {
+  const auto scene = loadScene(sourcePath("scenes/kitchen_drawer_cup.yaml"));
+  auto box = [&](const std::string& name) {
+    const Body& b = scene->environment[scene->findBody(name)];
+    EXPECT_EQ(b.shape.type, Shape::Type::Box) << name;
+    return b.shape.toMesh().transformed(b.X_WB).bounds();
+  };
+  const Eigen::AlignedBox3d cup = scene->object.mesh->transformed(scene->object.X_WO).bounds();
+  const Eigen::AlignedBox3d right = box("drawer_right"), front = box("drawer_front"), top = box("counter_top");
+  const double tol = 1e-4;
+  EXPECT_NEAR(right.min().x() - cup.max().x(), 0.010, tol) << "gap to the inner right wall";
+  EXPECT_NEAR(cup.min().y() - front.max().y(), 0.028, tol) << "gap to the inner front wall";
+  for (const char* wall : {"drawer_front", "drawer_back", "drawer_left", "drawer_right"})
+    EXPECT_NEAR(box(wall).max().z(), 0.78, 1e-9) << wall;
+  EXPECT_NEAR(cup.max().z() - right.max().z(), 0.050, tol) << "rim above the wall tops";
+  EXPECT_NEAR(top.min().y(), 0.70, 1e-9) << "counter front";
+  EXPECT_NEAR(top.min().z(), 0.86, 1e-9);
+  EXPECT_NEAR(top.min().y() - front.min().y(), 0.30, 1e-9) << "the drawer protrudes 0.30 m";
+}
+
 TEST(SceneRobot, UncheckedPairsAddToTheHandDescriptionsAllowedPairs) {
   // compare_obstacle_paper_sets leaves the body set's pairs (the platform with the left arm) out
   // of the self-collision check and keeps the moving arm against the body; the plain scene's
