@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <memory>
 #include <set>
 
 #include "control/cartesian.h"
@@ -108,50 +109,178 @@ void validatePlanForScene(const Scene& scene, const Plan& plan, const std::strin
   }
 }
 
-LiftVerdict runLiftTest(const Scene& scene, const Plan& plan, const LiftTestOptions& opt, const std::string& where) {
-  const auto wall_start = std::chrono::steady_clock::now();
-  validatePlanForScene(scene, plan, where);
-  const Robot& robot = *scene.robot;
-  const RobotModel& model = robot.model;
-  const double dt = opt.sim.time_step;
-  const Eigen::VectorXd lower = model.lowerLimits(), upper = model.upperLimits();
-  auto jointOf = [&](int q) -> const Joint& { return model.joints[model.q_joints[q]]; };
-  auto vmaxOf = [&](int q) { return jointOf(q).max_velocity > 0 ? jointOf(q).max_velocity : 1.0; };
-  auto effortOf = [&](int q) { return jointOf(q).max_effort > 0 ? jointOf(q).max_effort : 100.0; };
+namespace {
 
-  // --- Set-up: retimed paths, the union of arm joints, finger commands. ---------------------
-  Eigen::VectorXd q_cmd = scene.q_start;
-  std::vector<const HandSpec*> hands;
-  std::vector<JointGroup> groups;
-  std::vector<TimedPath> paths;
+/// One replay of a plan, phase by phase (lift_test.h). The constructor does the set-up (retimed
+/// paths, the union of arm joints, the finger commands, the simulation); run() reads as the
+/// phases and ends with the verdict. Per-step bookkeeping (tracking, frames, the object in the
+/// hands, drop and fault detection) lives in advance(), so that every phase steps the same way.
+class LiftTrial {
+ public:
+  LiftTrial(const Scene& scene, const Plan& plan, const LiftTestOptions& opt, const std::string& where);
+
+  LiftVerdict run() {
+    bool ok = approach();
+    ok = ok && close();
+    ok = ok && settle();
+    ok = ok && lift();
+    ok = ok && hold();
+    if (opt_.shake) ok = ok && shake();
+    return verdict();
+  }
+
+ private:
+  const Joint& jointOf(int q) const { return model_.joints[model_.q_joints[q]]; }
+  double vmaxOf(int q) const { return jointOf(q).max_velocity > 0 ? jointOf(q).max_velocity : 1.0; }
+  double effortOf(int q) const { return jointOf(q).max_effort > 0 ? jointOf(q).max_effort : 100.0; }
+  long steps(double duration) const { return static_cast<long>(std::ceil(duration / dt_ - 1e-9)); }
+
+  void setUpArms(const std::string& where);
+  void setUpFingers();
+
+  bool approach();
+  bool close();
+  bool settle();
+  bool lift();
+  bool hold();
+  bool shake();
+  LiftVerdict verdict();
+
+  void beginPhase(const std::string& name) {
+    phase_ = name;
+    v_.phases.emplace_back(name, sim_->time());
+  }
+  void commandArm() {
+    for (int q : arm_q_) sim_->setJointTarget(q, q_cmd_[q], qd_cmd_[q], effortOf(q), opt_.arm_kp);
+  }
+  /// Fingers at fraction s in [0, 1] of their way between two of their values, moving at rate
+  /// sdot (1/s). Limp fingers (OneFinger) go limp when the hand closes; during the approach they
+  /// hold the open preshape like the others. Limp through the approach they swing with the arm's
+  /// motion: on the spray bottle a limp thumb ended the 1.8 s approach anywhere from J0 = 1.6 rad
+  /// to J1 = 3.07 rad (curled against its stop, where the index alone pinched the bottle against
+  /// it), depending on sub-millimetre differences of the arm's path.
+  void commandFingers(double FingerCommand::*from, double FingerCommand::*to, double s, double sdot) {
+    for (const auto& c : fingers_) {
+      if (c.limp && closing_) {
+        sim_->setJointLimp(c.q);
+        continue;
+      }
+      const double a = c.*from, b = c.*to;
+      sim_->setJointTarget(c.q, a + s * (b - a), sdot * (b - a), c.effort, 0.2);
+    }
+  }
+  /// The finger targets move from one set of values to the other so that every joint arrives at
+  /// the same time, the slowest at its velocity limit.
+  bool ramp(double FingerCommand::*from, double FingerCommand::*to);
+  /// The object in every hand's base frame now (one forward kinematics). A bimanual grasp holds
+  /// only if the object stays put relative to both hands.
+  std::vector<Eigen::Isometry3d> objectInHands() const {
+    const RobotState st = sim_->robotState();
+    const Eigen::Isometry3d X_WO = sim_->objectPose();
+    std::vector<Eigen::Isometry3d> out;
+    for (const HandSpec* h : hands_) out.push_back(framePose(model_, st, h->base_link).inverse() * X_WO);
+    return out;
+  }
+  /// One simulation step and its bookkeeping.
+  bool advance();
+  /// Moves the hands' GCPs to their lift-start poses plus `offset` through the Cartesian controller.
+  void moveHands(const std::vector<Eigen::Vector3d>& offset, const Eigen::Vector3d& vel);
+  void checkDrop() {
+    if (v_.drop_time_s) return;
+    for (std::size_t i = 0; i < X_HO_now_.size() && !v_.drop_time_s; ++i)
+      if ((X_HO_now_[i].translation() - X_HO_lift_[i].translation()).norm() > opt_.max_slip) {
+        v_.drop_time_s = sim_->time() - t_lift0_;
+        v_.rise_at_drop_m = sim_->objectPose().translation().z() - z_obj_lift0_;
+      }
+  }
+  void measureHold() {
+    for (std::size_t i = 0; i < X_HO_now_.size(); ++i) {
+      v_.slip_m = std::max(v_.slip_m, (X_HO_now_[i].translation() - X_HO_hold_[i].translation()).norm());
+      const double angle = Eigen::AngleAxisd(X_HO_hold_[i].linear().transpose() * X_HO_now_[i].linear()).angle();
+      v_.rotation_deg = std::max(v_.rotation_deg, angle * 180.0 / M_PI);
+    }
+  }
+
+  const Scene& scene_;
+  const Plan& plan_;
+  const LiftTestOptions& opt_;
+  const RobotModel& model_;
+  const double dt_;
+  Eigen::VectorXd lower_, upper_;
+
+  std::vector<const HandSpec*> hands_;
+  std::vector<JointGroup> groups_;
+  std::vector<TimedPath> paths_;
+  std::vector<int> arm_q_;
+  JointGroup arm_group_;
+  std::vector<FingerCommand> fingers_;
+  std::set<int> hand_links_;
+  Eigen::VectorXd q_cmd_, qd_cmd_;
+  std::unique_ptr<Simulation> sim_;
+  std::unique_ptr<CartesianController> ctl_;
+
+  LiftVerdict v_;
+  std::string phase_;
+  bool ok_ = true;
+  bool closing_ = false;
+  bool track_ = true;
+  bool measure_hands_ = false;  ///< from the lift on
+  double next_record_ = 0.0;
+  Eigen::Isometry3d X_WO_close_ = Eigen::Isometry3d::Identity();  ///< the object when the hand starts closing
+  bool measure_closing_ = false;
+  std::vector<Eigen::Isometry3d> X_HO_now_, X_HO_lift_, X_HO_hold_;
+  std::vector<Eigen::Isometry3d> X_start_;  ///< the GCPs at the lift start
+  double t_lift0_ = 0.0, z_obj_lift0_ = 0.0;
+};
+
+LiftTrial::LiftTrial(const Scene& scene, const Plan& plan, const LiftTestOptions& opt, const std::string& where)
+    : scene_(scene), plan_(plan), opt_(opt), model_(scene.robot->model), dt_(opt.sim.time_step) {
+  validatePlanForScene(scene, plan, where);
+  lower_ = model_.lowerLimits();
+  upper_ = model_.upperLimits();
+  q_cmd_ = scene.q_start;
+  qd_cmd_ = Eigen::VectorXd::Zero(model_.nq());
+  setUpArms(where);
+  setUpFingers();
+  SimOptions so = opt.sim;
+  so.q_initial = q_cmd_;
+  if (opt.lock_unused_joints) {
+    so.active_joints = arm_q_;
+    for (const auto& c : fingers_) so.active_joints.push_back(c.q);
+  }
+  sim_ = std::make_unique<Simulation>(scene, model_, so);
+  for (const PlanArm& arm : plan.arms) v_.planned_contacts += static_cast<int>(arm.grasp.contacts.size());
+  if (v_.planned_contacts == 0) v_.planned_contacts = static_cast<int>(plan.grasp.contacts.size());
+}
+
+void LiftTrial::setUpArms(const std::string& where) {
   std::set<int> arm_set;
-  for (const PlanArm& arm : plan.arms) {
-    hands.push_back(robot.findHand(arm.hand));
-    groups.push_back(makeJointGroup(model, arm.group.empty() ? "plan" : arm.group, arm.joint_names, where));
-    const JointGroup& g = groups.back();
-    Eigen::VectorXd vmax(g.size()), amax = Eigen::VectorXd::Constant(g.size(), opt.max_acceleration);
+  for (const PlanArm& arm : plan_.arms) {
+    hands_.push_back(scene_.robot->findHand(arm.hand));
+    groups_.push_back(makeJointGroup(model_, arm.group.empty() ? "plan" : arm.group, arm.joint_names, where));
+    const JointGroup& g = groups_.back();
+    Eigen::VectorXd vmax(g.size()), amax = Eigen::VectorXd::Constant(g.size(), opt_.max_acceleration);
     for (int c = 0; c < g.size(); ++c) vmax[c] = vmaxOf(g.q_indices[c]);
-    paths.push_back(retimePath(arm.pruned_path, vmax, amax));
-    g.scatter(arm.pruned_path.front(), q_cmd);
+    paths_.push_back(retimePath(arm.pruned_path, vmax, amax));
+    g.scatter(arm.pruned_path.front(), q_cmd_);
     arm_set.insert(g.q_indices.begin(), g.q_indices.end());
   }
-  const std::vector<int> arm_q(arm_set.begin(), arm_set.end());
-  JointGroup arm_group;
-  arm_group.name = "lift";
-  for (int q : arm_q) {
-    arm_group.q_indices.push_back(q);
-    arm_group.joints.push_back(model.q_joints[q]);
+  arm_q_.assign(arm_set.begin(), arm_set.end());
+  arm_group_.name = "lift";
+  for (int q : arm_q_) {
+    arm_group_.q_indices.push_back(q);
+    arm_group_.joints.push_back(model_.q_joints[q]);
   }
+}
 
-  std::vector<FingerCommand> fingers;
-  std::set<int> hand_links;
-  for (std::size_t i = 0; i < hands.size(); ++i) {
-    const HandSpec& hand = *hands[i];
-    hand_links.insert(hand.links.begin(), hand.links.end());
+void LiftTrial::setUpFingers() {
+  for (std::size_t i = 0; i < hands_.size(); ++i) {
+    const HandSpec& hand = *hands_[i];
+    hand_links_.insert(hand.links.begin(), hand.links.end());
     // Open values: the start with the preshape applied, as the planner does.
     // The option wins; else the preshape the plan records; else the hand's first.
-    std::string wanted = opt.preshape;
-    if (wanted.empty() && i < plan.arms.size()) wanted = plan.arms[i].grasp.preshape;
+    std::string wanted = opt_.preshape;
+    if (wanted.empty() && i < plan_.arms.size()) wanted = plan_.arms[i].grasp.preshape;
     const Preshape* pre = nullptr;
     for (const Preshape& p : hand.preshapes)
       if (wanted.empty() || p.name == wanted) {
@@ -160,126 +289,95 @@ LiftVerdict runLiftTest(const Scene& scene, const Plan& plan, const LiftTestOpti
       }
     if (!wanted.empty() && !pre) throw Error("preshape", "hand '" + hand.name + "' has no preshape '" + wanted + "'");
     if (pre)
-      for (const auto& [qi, val] : pre->values) q_cmd[qi] = val;
-    const auto& values = fingerValuesOf(plan, i);
+      for (const auto& [qi, val] : pre->values) q_cmd_[qi] = val;
+    const auto& values = fingerValuesOf(plan_, i);
     for (std::size_t f = 0; f < hand.fingers.size(); ++f)
       for (const FingerJoint& fj : hand.fingers[f].joints) {
         FingerCommand c;
         c.q = fj.q_index;
-        c.open = q_cmd[c.q];
+        c.open = q_cmd_[c.q];
         const auto it = values.find(jointOf(c.q).name);
         const double closed = it != values.end() ? it->second : c.open;
-        c.closed = std::clamp(closed, lower[c.q], upper[c.q]);
+        c.closed = std::clamp(closed, lower_[c.q], upper_[c.q]);
         const Joint& joint = jointOf(c.q);
-        const double margin = joint.type == JointType::Prismatic ? opt.squeeze_margin_prismatic : opt.squeeze_margin;
-        c.target = std::clamp(closed + margin * fj.direction, lower[c.q], upper[c.q]);
+        const double margin = joint.type == JointType::Prismatic ? opt_.squeeze_margin_prismatic : opt_.squeeze_margin;
+        c.target = std::clamp(closed + margin * fj.direction, lower_[c.q], upper_[c.q]);
         if (!(joint.max_effort > 0))
-          throw Error(model.source, "joint " + joint.name + ": a finger joint needs an effort limit > 0 (<limit effort=...>) "
-                                    "for the lift test's grip");
-        c.effort = opt.grip_effort > 0 ? std::min(opt.grip_effort, joint.max_effort) : opt.grip_effort_fraction * joint.max_effort;
-        if (opt.mutation == HandMutation::Open) c.closed = c.target = c.open;
-        if (opt.mutation == HandMutation::OneFinger && static_cast<int>(f) != opt.active_finger) c.limp = true;
-        fingers.push_back(c);
+          throw Error(model_.source, "joint " + joint.name + ": a finger joint needs an effort limit > 0 (<limit effort=...>) "
+                                     "for the lift test's grip");
+        c.effort = opt_.grip_effort > 0 ? std::min(opt_.grip_effort, joint.max_effort) : opt_.grip_effort_fraction * joint.max_effort;
+        if (opt_.mutation == HandMutation::Open) c.closed = c.target = c.open;
+        if (opt_.mutation == HandMutation::OneFinger && static_cast<int>(f) != opt_.active_finger) c.limp = true;
+        fingers_.push_back(c);
       }
   }
+}
 
-  SimOptions so = opt.sim;
-  so.q_initial = q_cmd;
-  if (opt.lock_unused_joints) {
-    so.active_joints = arm_q;
-    for (const auto& c : fingers) so.active_joints.push_back(c.q);
+bool LiftTrial::advance() {
+  const bool ok = sim_->step() == SimStatus::Ok;
+  if (measure_hands_) X_HO_now_ = objectInHands();
+  if (opt_.observer) opt_.observer(*sim_, phase_);
+  if (track_) {
+    const Eigen::VectorXd q = sim_->jointPositions();
+    for (int qi : arm_q_) {
+      const double e = std::abs(q_cmd_[qi] - q[qi]);
+      v_.tracking_error_rad = std::max(v_.tracking_error_rad, e);
+      if (phase_ == "lift") v_.lift_tracking_error_rad = std::max(v_.lift_tracking_error_rad, e);
+    }
   }
-  Simulation sim(scene, model, so);
+  if (measure_closing_)
+    v_.closing_displacement_m =
+        std::max(v_.closing_displacement_m, (sim_->objectPose().translation() - X_WO_close_.translation()).norm());
+  // In the hold the hand stands still and the object has come through the lift in it. Gravity
+  // alone can then pull it out no faster than sqrt(2 g max_slip) (free fall over the slip that
+  // counts as a drop: 0.63 m/s at 2 cm); twice that while it is still within max_slip of where
+  // the lift found it is an impulse the contacts made up, a simulation fault rather than a drop.
+  // Not in the lift: there a squeezed slippery object can really shoot out of the fingers.
+  if (phase_ == "hold" && !v_.thrown_s && !v_.drop_time_s) {
+    const double bound = 2.0 * std::sqrt(2.0 * 9.81 * opt_.max_slip);
+    bool in_hand = true;
+    for (std::size_t i = 0; i < X_HO_now_.size(); ++i)
+      in_hand = in_hand && (X_HO_now_[i].translation() - X_HO_lift_[i].translation()).norm() <= opt_.max_slip;
+    if (in_hand && sim_->objectVelocity().head<3>().norm() > bound) v_.thrown_s = sim_->time();
+  }
+  if (opt_.record_interval > 0 && sim_->time() + 1e-9 >= next_record_) {
+    LiftFrame f;
+    f.t = sim_->time();
+    f.phase = phase_;
+    f.q = sim_->jointPositions();
+    f.X_WO = sim_->objectPose();
+    for (std::size_t b = 0; b < scene_.environment.size(); ++b)
+      if (scene_.environment[b].dynamic) f.X_W_bodies.push_back(sim_->bodyPose(static_cast<int>(b)));
+    v_.frames.push_back(std::move(f));
+    next_record_ += opt_.record_interval;
+  }
+  return ok;
+}
 
-  // --- Helpers: actuation, bookkeeping. -------------------------------------------------------
-  LiftVerdict v;
-  Eigen::VectorXd qd_cmd = Eigen::VectorXd::Zero(model.nq());
-  auto commandArm = [&]() {
-    for (int q : arm_q) sim.setJointTarget(q, q_cmd[q], qd_cmd[q], effortOf(q), opt.arm_kp);
-  };
-  // Fingers at fraction s in [0, 1] of their way between two of their values, moving at rate
-  // sdot (1/s).
-  // Limp fingers (OneFinger) go limp when the hand closes; during the approach they hold the
-  // open preshape like the others. Limp through the approach they swing with the arm's motion:
-  // on the spray bottle a limp thumb ended the 1.8 s approach anywhere from J0 = 1.6 rad to
-  // J1 = 3.07 rad (curled against its stop, where the index alone pinched the bottle against
-  // it), depending on sub-millimetre differences of the arm's path.
-  bool closing = false;
-  auto commandFingers = [&](double FingerCommand::*from, double FingerCommand::*to, double s, double sdot) {
-    for (const auto& c : fingers) {
-      if (c.limp && closing) {
-        sim.setJointLimp(c.q);
-        continue;
-      }
-      const double a = c.*from, b = c.*to;
-      sim.setJointTarget(c.q, a + s * (b - a), sdot * (b - a), c.effort, 0.2);
-    }
-  };
-  double next_record = 0.0;
-  std::string phase;
-  auto beginPhase = [&](const std::string& name) {
-    phase = name;
-    v.phases.emplace_back(name, sim.time());
-  };
-  bool track = true;
-  // The object in every hand's base frame after the latest step, once per step (one forward
-  // kinematics; the drop check and the hold measurement both read it). A bimanual grasp holds
-  // only if the object stays put relative to both hands.
-  auto objectInHands = [&]() {
-    const RobotState st = sim.robotState();
-    const Eigen::Isometry3d X_WO = sim.objectPose();
-    std::vector<Eigen::Isometry3d> out;
-    for (const HandSpec* h : hands) out.push_back(framePose(model, st, h->base_link).inverse() * X_WO);
-    return out;
-  };
-  std::vector<Eigen::Isometry3d> X_HO_now;
-  bool measure_hands = false;  // from the lift on
-  auto advance = [&]() {
-    const bool ok = sim.step() == SimStatus::Ok;
-    if (measure_hands) X_HO_now = objectInHands();
-    if (opt.observer) opt.observer(sim, phase);
-    if (track) {
-      const Eigen::VectorXd q = sim.jointPositions();
-      for (int qi : arm_q) v.tracking_error_rad = std::max(v.tracking_error_rad, std::abs(q_cmd[qi] - q[qi]));
-    }
-    if (opt.record_interval > 0 && sim.time() + 1e-9 >= next_record) {
-      LiftFrame f;
-      f.t = sim.time();
-      f.phase = phase;
-      f.q = sim.jointPositions();
-      f.X_WO = sim.objectPose();
-      for (std::size_t b = 0; b < scene.environment.size(); ++b)
-        if (scene.environment[b].dynamic) f.X_W_bodies.push_back(sim.bodyPose(static_cast<int>(b)));
-      v.frames.push_back(std::move(f));
-      next_record += opt.record_interval;
-    }
-    return ok;
-  };
-  auto steps = [&](double duration) { return static_cast<long>(std::ceil(duration / dt - 1e-9)); };
-
-  bool ok = true;
-  // --- 1. Approach: track the retimed pruned paths; fingers open. -----------------------------
+// 1. Approach: track the retimed pruned paths; fingers open.
+bool LiftTrial::approach() {
   beginPhase("approach");
   double t_approach = 0.0;
-  for (const auto& p : paths) t_approach = std::max(t_approach, p.duration());
+  for (const auto& p : paths_) t_approach = std::max(t_approach, p.duration());
   commandFingers(&FingerCommand::open, &FingerCommand::open, 0.0, 0.0);
   long still_steps = 0;
   auto restWhenStill = [&]() {
-    if (!opt.rest_object || sim.objectResting()) return;
-    const Eigen::Matrix<double, 6, 1> V = sim.objectVelocity();
-    const bool still = V.head<3>().norm() < opt.rest_speed && V.tail<3>().norm() < opt.rest_angular_speed;
+    if (!opt_.rest_object || sim_->objectResting()) return;
+    const Eigen::Matrix<double, 6, 1> V = sim_->objectVelocity();
+    const bool still = V.head<3>().norm() < opt_.rest_speed && V.tail<3>().norm() < opt_.rest_angular_speed;
     still_steps = still ? still_steps + 1 : 0;
-    if (still_steps >= opt.rest_steps) sim.restObject();  // false (and nothing) once it woke
+    if (still_steps >= opt_.rest_steps) sim_->restObject();  // false (and nothing) once it woke
   };
   // Contact-free steps of the approach: fewer solver iterations (lift_test.h).
-  const bool reduce_iterations = opt.approach_iterations > 0 && opt.approach_iterations < opt.sim.solver_iterations;
+  const bool reduce_iterations = opt_.approach_iterations > 0 && opt_.approach_iterations < opt_.sim.solver_iterations;
+  bool ok = true;
   for (long k = 1; ok && k <= steps(t_approach); ++k) {
-    const double t = k * dt;
-    for (std::size_t i = 0; i < paths.size(); ++i) {
+    const double t = k * dt_;
+    for (std::size_t i = 0; i < paths_.size(); ++i) {
       Eigen::VectorXd q, qd;
-      paths[i].sample(t, q, qd);
-      groups[i].scatter(q, q_cmd);
-      groups[i].scatter(qd, qd_cmd);
+      paths_[i].sample(t, q, qd);
+      groups_[i].scatter(q, q_cmd_);
+      groups_[i].scatter(qd, qd_cmd_);
     }
     commandArm();
     ok = advance();
@@ -287,146 +385,272 @@ LiftVerdict runLiftTest(const Scene& scene, const Plan& plan, const LiftTestOpti
     // The next step's count. 1 mm: about the farthest a link moves in one step, so the full
     // count is back before the first touch.
     if (reduce_iterations)
-      sim.setSolverIterations(sim.anyContact(1e-3) ? opt.sim.solver_iterations : opt.approach_iterations);
+      sim_->setSolverIterations(sim_->anyContact(1e-3) ? opt_.sim.solver_iterations : opt_.approach_iterations);
   }
-  sim.setSolverIterations(opt.sim.solver_iterations);
-  qd_cmd.setZero();
+  sim_->setSolverIterations(opt_.sim.solver_iterations);
+  qd_cmd_.setZero();
   commandArm();
+  return ok;
+}
 
-  // --- 2. Close: the finger targets move from the preshape to the planned closed values so that
-  //    every joint arrives at the same time (the contacts form together, as planned, instead
-  //    of the first finger pushing the object away), the slowest at its velocity limit; then on
-  //    by the squeeze margin, where the stalled motors saturate at the grip torque. ------------
+bool LiftTrial::ramp(double FingerCommand::*from, double FingerCommand::*to) {
+  double t = 0.0;
+  for (const auto& c : fingers_)
+    if (!c.limp) t = std::max(t, std::abs(c.*to - c.*from) / vmaxOf(c.q));
+  bool ok = true;
+  for (long k = 1; ok && t > 0 && k <= steps(t); ++k) {
+    const double s = std::min(1.0, k * dt_ / t);
+    commandFingers(from, to, s, s < 1.0 ? 1.0 / t : 0.0);
+    ok = advance();
+  }
+  commandFingers(from, to, 1.0, 0.0);
+  return ok;
+}
+
+// 2. Close: to the planned closed values, every joint arriving at the same time (the contacts
+//    form together, as planned, instead of the first finger pushing the object away); then on
+//    by the squeeze margin, where the stalled motors saturate at the grip torque.
+bool LiftTrial::close() {
   beginPhase("close");
-  closing = true;
-  track = false;  // the arm holds still; contact forces on the hand are not tracking error
-  auto ramp = [&](double FingerCommand::*from, double FingerCommand::*to) {
-    double t = 0.0;
-    for (const auto& c : fingers)
-      if (!c.limp) t = std::max(t, std::abs(c.*to - c.*from) / vmaxOf(c.q));
-    for (long k = 1; ok && t > 0 && k <= steps(t); ++k) {
-      const double s = std::min(1.0, k * dt / t);
-      commandFingers(from, to, s, s < 1.0 ? 1.0 / t : 0.0);
-      ok = advance();
-    }
-    commandFingers(from, to, 1.0, 0.0);
-  };
-  ramp(&FingerCommand::open, &FingerCommand::closed);
-  ramp(&FingerCommand::closed, &FingerCommand::target);
+  closing_ = true;
+  track_ = false;  // the arm holds still; contact forces on the hand are not tracking error
+  X_WO_close_ = sim_->objectPose();
+  measure_closing_ = true;
+  return ramp(&FingerCommand::open, &FingerCommand::closed) && ramp(&FingerCommand::closed, &FingerCommand::target);
+}
 
-  // --- 3. Settle. ---------------------------------------------------------------------------
+// 3. Settle.
+bool LiftTrial::settle() {
   beginPhase("settle");
-  for (long k = 1; ok && k <= steps(opt.settle_time); ++k) ok = advance();
-  for (const auto& c : sim.objectContacts())
-    if (c.link >= 0 && hand_links.count(c.link)) ++v.hand_contacts;
+  bool ok = true;
+  for (long k = 1; ok && k <= steps(opt_.settle_time); ++k) ok = advance();
+  measure_closing_ = false;
+  for (const auto& c : sim_->objectContacts())
+    if (c.link >= 0 && hand_links_.count(c.link)) ++v_.hand_contacts;
+  return ok;
+}
 
-  // --- 4. Lift: GCPs up along world z through damped least squares on the arm joints. --------
+void LiftTrial::moveHands(const std::vector<Eigen::Vector3d>& offset, const Eigen::Vector3d& vel) {
+  std::vector<Eigen::Isometry3d> X_des = X_start_;
+  std::vector<Eigen::Vector3d> v_ff(X_start_.size(), vel);
+  for (std::size_t i = 0; i < X_des.size(); ++i) X_des[i].translation() += offset[i];
+  const Eigen::VectorXd qd = ctl_->step(X_des, v_ff, dt_);
+  q_cmd_ = ctl_->command();
+  qd_cmd_.setZero();
+  arm_group_.scatter(qd, qd_cmd_);
+  commandArm();
+}
+
+// 4. Lift: GCPs up along world z through damped least squares on the arm joints.
+bool LiftTrial::lift() {
   beginPhase("lift");
-  measure_hands = true;
-  X_HO_now = objectInHands();
-  track = true;
+  measure_hands_ = true;
+  X_HO_now_ = objectInHands();
+  track_ = true;
   std::vector<int> gcps;
-  for (const HandSpec* h : hands) gcps.push_back(h->gcp_frame);
-  Eigen::VectorXd vmax_arm(arm_group.size());
-  for (int c = 0; c < arm_group.size(); ++c) vmax_arm[c] = vmaxOf(arm_group.q_indices[c]);
-  CartesianController ctl(model, scene.X_WR, arm_group, gcps, vmax_arm, q_cmd);
-  const std::vector<Eigen::Isometry3d> X_start = ctl.framePoses();
-  const double lift = scene.task.lift_height;
+  for (const HandSpec* h : hands_) gcps.push_back(h->gcp_frame);
+  Eigen::VectorXd vmax_arm(arm_group_.size());
+  for (int c = 0; c < arm_group_.size(); ++c) vmax_arm[c] = vmaxOf(arm_group_.q_indices[c]);
+  ctl_ = std::make_unique<CartesianController>(model_, scene_.X_WR, arm_group_, gcps, vmax_arm, q_cmd_);
+  X_start_ = ctl_->framePoses();
+  const double lift = scene_.task.lift_height;
   // The lift height as a one-dimensional rest-to-rest path: the same trapezoid as the approach.
   const TimedPath profile = retimePath({Eigen::VectorXd::Zero(1), Eigen::VectorXd::Constant(1, lift)},
-                                       Eigen::VectorXd::Constant(1, opt.lift_speed),
-                                       Eigen::VectorXd::Constant(1, opt.lift_acceleration));
-  const double z_obj_start = sim.objectPose().translation().z();
-  const std::vector<Eigen::Isometry3d> X_HO_lift = X_HO_now;
-  const double t_lift0 = sim.time();
-  auto checkDrop = [&]() {
-    if (v.drop_time_s) return;
-    for (std::size_t i = 0; i < X_HO_now.size() && !v.drop_time_s; ++i)
-      if ((X_HO_now[i].translation() - X_HO_lift[i].translation()).norm() > opt.max_slip) v.drop_time_s = sim.time() - t_lift0;
-  };
-  auto moveHands = [&](const std::vector<Eigen::Vector3d>& offset, const Eigen::Vector3d& vel) {
-    std::vector<Eigen::Isometry3d> X_des = X_start;
-    std::vector<Eigen::Vector3d> v_ff(X_start.size(), vel);
-    for (std::size_t i = 0; i < X_des.size(); ++i) X_des[i].translation() += offset[i];
-    const Eigen::VectorXd qd = ctl.step(X_des, v_ff, dt);
-    q_cmd = ctl.command();
-    qd_cmd.setZero();
-    arm_group.scatter(qd, qd_cmd);
-    commandArm();
-  };
+                                       Eigen::VectorXd::Constant(1, opt_.lift_speed),
+                                       Eigen::VectorXd::Constant(1, opt_.lift_acceleration));
+  z_obj_lift0_ = sim_->objectPose().translation().z();
+  X_HO_lift_ = X_HO_now_;
+  t_lift0_ = sim_->time();
+  v_.lift_duration_s = profile.duration();
   Eigen::VectorXd s(1), sdot(1);
+  bool ok = true;
   for (long k = 1; ok && k <= steps(profile.duration()); ++k) {
-    profile.sample(k * dt, s, sdot);
-    moveHands(std::vector<Eigen::Vector3d>(X_start.size(), Eigen::Vector3d(0, 0, s[0])), Eigen::Vector3d(0, 0, sdot[0]));
+    profile.sample(k * dt_, s, sdot);
+    moveHands(std::vector<Eigen::Vector3d>(X_start_.size(), Eigen::Vector3d(0, 0, s[0])), Eigen::Vector3d(0, 0, sdot[0]));
     ok = advance();
     checkDrop();
   }
-  qd_cmd.setZero();
+  qd_cmd_.setZero();
   commandArm();
+  // How far the hands themselves rose (the lowest of them): an arm that cannot carry the load
+  // lags behind its command however well the grasp holds.
+  // The commanded rise tells a controller that could not find the motion (joint limits, a
+  // near-singular arm) from an arm that could not carry out its command.
+  v_.hand_rise_m = v_.hand_rise_commanded_m = INFINITY;
+  const std::vector<Eigen::Isometry3d> X_end = ctl_->framePoses();
+  for (std::size_t i = 0; i < hands_.size(); ++i) {
+    const double z0 = X_start_[i].translation().z();
+    v_.hand_rise_m = std::min(v_.hand_rise_m, sim_->framePose(hands_[i]->gcp_frame).translation().z() - z0);
+    v_.hand_rise_commanded_m = std::min(v_.hand_rise_commanded_m, X_end[i].translation().z() - z0);
+  }
+  return ok;
+}
 
-  // --- 5. Hold (and 6. shake): slip and rotation relative to the hand. -----------------------
+// 5. Hold: slip and rotation relative to the hand.
+bool LiftTrial::hold() {
   beginPhase("hold");
-  track = false;
-  const std::vector<Eigen::Isometry3d> X_HO_hold = X_HO_now;
+  track_ = false;
+  X_HO_hold_ = X_HO_now_;
   double grip_sum = 0.0;
   long grip_n = 0;
-  auto measureHold = [&]() {
-    for (std::size_t i = 0; i < X_HO_now.size(); ++i) {
-      v.slip_m = std::max(v.slip_m, (X_HO_now[i].translation() - X_HO_hold[i].translation()).norm());
-      const double angle = Eigen::AngleAxisd(X_HO_hold[i].linear().transpose() * X_HO_now[i].linear()).angle();
-      v.rotation_deg = std::max(v.rotation_deg, angle * 180.0 / M_PI);
-    }
-  };
-  for (long k = 1; ok && k <= steps(opt.hold_time); ++k) {
+  bool ok = true;
+  for (long k = 1; ok && k <= steps(opt_.hold_time); ++k) {
     ok = advance();
     checkDrop();
     measureHold();
     double f = 0.0;
-    for (const auto& c : sim.objectContacts())
-      if (c.link >= 0 && hand_links.count(c.link)) f += c.normal_force;
+    for (const auto& c : sim_->objectContacts())
+      if (c.link >= 0 && hand_links_.count(c.link)) f += c.normal_force;
     grip_sum += f;
     ++grip_n;
   }
-  v.grip_force_n = grip_n > 0 ? grip_sum / grip_n : 0.0;
-  if (opt.shake) {
-    beginPhase("shake");
-    const double period = 1.0 / opt.shake_frequency;
-    const double w = 2.0 * M_PI * opt.shake_frequency;
-    std::vector<Eigen::Vector3d> top(X_start.size(), Eigen::Vector3d(0, 0, lift));
-    for (int axis = 0; ok && axis < 3; ++axis)
-      for (long k = 1; ok && k <= steps(opt.shake_cycles * period); ++k) {
-        const double t = k * dt;
-        std::vector<Eigen::Vector3d> offset = top;
-        for (auto& o : offset) o[axis] += opt.shake_amplitude * std::sin(w * t);
-        Eigen::Vector3d vel = Eigen::Vector3d::Zero();
-        vel[axis] = opt.shake_amplitude * w * std::cos(w * t);
-        moveHands(offset, vel);
-        ok = advance();
-        checkDrop();
-        measureHold();
-      }
-  }
+  v_.grip_force_n = grip_n > 0 ? grip_sum / grip_n : 0.0;
+  return ok;
+}
 
-  // --- Verdict. -------------------------------------------------------------------------------
-  v.status = toString(sim.status());
-  v.final_object_pose = sim.objectPose();
-  v.rise_m = v.final_object_pose.translation().z() - z_obj_start;
-  v.max_penetration_m = sim.stats().max_penetration;
-  v.sim_time_s = sim.time();
-  v.object_rest_s = static_cast<double>(sim.stats().object_resting_steps) * dt;
-  const bool rose = v.rise_m >= opt.min_rise_fraction * lift;
-  const bool still = v.slip_m < opt.max_slip && v.rotation_deg < opt.max_rotation_deg;
+// 6. Shake: the hands oscillate along world x, y, then z.
+bool LiftTrial::shake() {
+  beginPhase("shake");
+  const double period = 1.0 / opt_.shake_frequency;
+  const double w = 2.0 * M_PI * opt_.shake_frequency;
+  std::vector<Eigen::Vector3d> top(X_start_.size(), Eigen::Vector3d(0, 0, scene_.task.lift_height));
+  bool ok = true;
+  for (int axis = 0; ok && axis < 3; ++axis)
+    for (long k = 1; ok && k <= steps(opt_.shake_cycles * period); ++k) {
+      const double t = k * dt_;
+      std::vector<Eigen::Vector3d> offset = top;
+      for (auto& o : offset) o[axis] += opt_.shake_amplitude * std::sin(w * t);
+      Eigen::Vector3d vel = Eigen::Vector3d::Zero();
+      vel[axis] = opt_.shake_amplitude * w * std::cos(w * t);
+      moveHands(offset, vel);
+      ok = advance();
+      checkDrop();
+      measureHold();
+    }
+  return ok;
+}
+
+LiftVerdict LiftTrial::verdict() {
+  LiftVerdict& v = v_;
+  const double lift = scene_.task.lift_height;
+  v.status = toString(sim_->status());
+  v.final_object_pose = sim_->objectPose();
+  v.rise_m = v.final_object_pose.translation().z() - z_obj_lift0_;
+  v.max_penetration_m = sim_->stats().max_penetration;
+  v.sim_time_s = sim_->time();
+  v.object_rest_s = static_cast<double>(sim_->stats().object_resting_steps) * dt_;
+  const bool ok = sim_->status() == SimStatus::Ok;
+  const bool rose = v.rise_m >= opt_.min_rise_fraction * lift;
+  const bool still = v.slip_m < opt_.max_slip && v.rotation_deg < opt_.max_rotation_deg;
   v.held = ok && rose && still;
-  if (!ok)
-    v.reason = std::string("simulation stopped: ") + v.status;
-  else if (!rose)
-    v.reason = "object rose " + fmt(v.rise_m) + " m of " + fmt(lift) + " m";
-  else if (!still)
-    v.reason = "object moved " + fmt(v.slip_m) + " m / turned " + fmt(v.rotation_deg) + " deg in the hand";
-  else
+  classifyLiftOutcome(v, opt_, lift);
+  return v;
+}
+
+}  // namespace
+
+void classifyLiftOutcome(LiftVerdict& v, const LiftTestOptions& opt, double lift) {
+  const std::string phase_now = v.phases.empty() ? "" : v.phases.back().first;
+  // The phase running at time t (s of simulated time).
+  auto phaseAt = [&](double t) {
+    std::string name;
+    for (const auto& [n, t0] : v.phases)
+      if (t0 <= t + 1e-12) name = n;
+    return name;
+  };
+  if (v.status != "ok") {
+    v.failure = LiftFailure::SimulationFault;
+    v.failed_phase = phase_now;
+    v.reason = "simulation fault: " + v.status + " in the " + phase_now;
+  } else if (v.max_penetration_m > opt.max_penetration) {
+    v.failure = LiftFailure::SimulationFault;
+    v.reason = "simulation fault: a contact penetrated " + fmt(v.max_penetration_m * 1e3) + " mm (bound " +
+               fmt(opt.max_penetration * 1e3) + " mm)";
+  } else if (v.thrown_s) {
+    v.failure = LiftFailure::SimulationFault;
+    v.failed_phase = phaseAt(*v.thrown_s);
+    v.reason = "simulation fault: the object was thrown out of the hand in the " + v.failed_phase + " at t = " + fmt(*v.thrown_s) + " s";
+  } else if (v.held) {
+    v.failure = LiftFailure::None;
     v.reason = "held";
+  } else if (v.closing_displacement_m > opt.max_slip) {
+    v.failure = LiftFailure::PushedWhileClosing;
+    v.failed_phase = "close";
+    v.reason = "pushed " + fmt(v.closing_displacement_m) + " m while the hand closed";
+  } else if (v.hand_rise_m < opt.min_rise_fraction * lift) {
+    v.failure = LiftFailure::ArmCouldNotFollow;
+    v.failed_phase = "lift";
+    v.reason = "the hand rose only " + fmt(v.hand_rise_m) + " m of " + fmt(lift) + " m (commanded " +
+               fmt(v.hand_rise_commanded_m) + " m, lift tracking error " + fmt(v.lift_tracking_error_rad) + " rad)";
+  } else if (v.drop_time_s && *v.drop_time_s <= v.lift_duration_s) {
+    // Left behind: the hand slid past the object before it had risen a tenth of the lift.
+    const bool behind = v.rise_at_drop_m < 0.1 * lift;
+    v.failure = behind ? LiftFailure::LeftBehind : LiftFailure::SlippedDuringLift;
+    v.failed_phase = "lift";
+    v.reason = std::string(behind ? "left behind at the lift start" : "slipped during the lift") + ": object rose " +
+               fmt(v.rise_m) + " m of " + fmt(lift) + " m";
+  } else if (v.rise_m < opt.min_rise_fraction * lift) {
+    v.failure = LiftFailure::SlippedDuringLift;
+    v.failed_phase = "lift";
+    v.reason = "object rose " + fmt(v.rise_m) + " m of " + fmt(lift) + " m";
+  } else {
+    const bool turned = v.slip_m < opt.max_slip;
+    v.failure = turned ? LiftFailure::TurnedInHold : LiftFailure::SlippedInHold;
+    v.failed_phase = phase_now;
+    v.reason = "object moved " + fmt(v.slip_m) + " m / turned " + fmt(v.rotation_deg) + " deg in the hand during the " + phase_now;
+  }
+}
+
+const char* toString(LiftFailure f) {
+  switch (f) {
+    case LiftFailure::None: return "none";
+    case LiftFailure::SimulationFault: return "simulation_fault";
+    case LiftFailure::PushedWhileClosing: return "pushed_while_closing";
+    case LiftFailure::ArmCouldNotFollow: return "arm_could_not_follow";
+    case LiftFailure::LeftBehind: return "left_behind";
+    case LiftFailure::SlippedDuringLift: return "slipped_during_lift";
+    case LiftFailure::SlippedInHold: return "slipped_in_hold";
+    case LiftFailure::TurnedInHold: return "turned_in_hold";
+  }
+  return "?";
+}
+
+LiftVerdict runLiftTest(const Scene& scene, const Plan& plan, const LiftTestOptions& opt, const std::string& where) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  LiftVerdict v = LiftTrial(scene, plan, opt, where).run();
   v.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return v;
+}
+
+const char* toString(Robustness r) {
+  switch (r) {
+    case Robustness::Held: return "held";
+    case Robustness::Marginal: return "marginal";
+    case Robustness::Dropped: return "dropped";
+  }
+  return "?";
+}
+
+RobustnessVerdict judgeRobustness(const Scene& scene, const Plan& plan, const LiftTestOptions& options, const std::string& where) {
+  RobustnessVerdict out;
+  out.variants.emplace_back("nominal", runLiftTest(scene, plan, options, where));
+  LiftTestOptions quiet = options;  // frames and the observer are the nominal replay's
+  quiet.record_interval = 0.0;
+  quiet.observer = nullptr;
+  for (const double f : {0.8, 1.2}) {
+    Scene s = scene;
+    s.object.friction *= f;
+    out.variants.emplace_back(f < 1 ? "mu x0.8" : "mu x1.2", runLiftTest(s, plan, quiet, where));
+  }
+  LiftTestOptions fine = quiet;
+  fine.sim.time_step *= 0.5;
+  out.variants.emplace_back("dt / 2", runLiftTest(scene, plan, fine, where));
+  int held = 0;
+  for (const auto& [name, v] : out.variants) held += v.held ? 1 : 0;
+  out.robustness = held == static_cast<int>(out.variants.size()) ? Robustness::Held
+                   : held == 0                                   ? Robustness::Dropped
+                                                                 : Robustness::Marginal;
+  return out;
 }
 
 std::string verdictToJson(const LiftVerdict& v, bool include_frames) {
@@ -445,6 +669,15 @@ std::string verdictToJson(const LiftVerdict& v, bool include_frames) {
   j["status"] = v.status;
   j["grip_force_n"] = v.grip_force_n;
   j["hand_contacts"] = v.hand_contacts;
+  j["failure"] = toString(v.failure);
+  j["failed_phase"] = v.failed_phase;
+  j["planned_contacts"] = v.planned_contacts;
+  j["closing_displacement_m"] = v.closing_displacement_m;
+  j["hand_rise_m"] = v.hand_rise_m;
+  j["hand_rise_commanded_m"] = v.hand_rise_commanded_m;
+  j["lift_tracking_error_rad"] = v.lift_tracking_error_rad;
+  j["rise_at_drop_m"] = v.rise_at_drop_m;
+  j["thrown_s"] = v.thrown_s ? nlohmann::ordered_json(*v.thrown_s) : nlohmann::ordered_json(nullptr);
   nlohmann::ordered_json phases = nlohmann::ordered_json::object();
   for (const auto& [name, t] : v.phases) phases[name] = t;
   j["phases_s"] = phases;

@@ -42,10 +42,15 @@
 //  5. hold     — `hold_time` (3 s) with the arm still.
 //  6. shake    — optional: the hands oscillate along world x, y, then z.
 //
-// Verdict (issue 7): held iff the object rose by >= 90 % of the lift height and, during the
-// hold (and the shake), its pose relative to each hand's base link (both, for bimanual plans)
-// moved < 2 cm and turned < 10 deg. Deterministic: the same scene, plan and options give the same verdict and
-// the same final object pose (fresh Bullet world per run, no randomness).
+// Verdict: held iff the object rose by >= 90 % of the lift height and, during the hold (and the
+// shake), its pose relative to each hand's base link (both, for bimanual plans) moved < 2 cm
+// and turned < 10 deg. The verdict explains itself (LiftFailure, classifyLiftOutcome): a
+// simulation fault (stopped, a contact deeper than 5 mm, the object thrown out of the still
+// hand) before any drop; then pushed while closing, the arm not following, left behind at the
+// lift start, slipped during the lift, slipped or turned in the hold. judgeRobustness replays a
+// plan under small perturbations (μ ± 20 %, half the time step): held / marginal / dropped.
+// Deterministic: the same scene, plan and options give the same verdict and the same final
+// object pose (fresh Bullet world per run, no randomness).
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -110,6 +115,10 @@ struct LiftTestOptions {
   double min_rise_fraction = 0.9;
   double max_slip = 0.02;           ///< m
   double max_rotation_deg = 10.0;
+  /// m: a contact this deep is a simulation fault. The finger links are 10-20 mm thick and the
+  /// contacts of a sound replay stay below 1 mm, so 5 mm means the solver let a finger sink
+  /// through half its thickness.
+  double max_penetration = 0.005;
 };
 
 /// A recorded instant, for rendering a replay.
@@ -121,8 +130,29 @@ struct LiftFrame {
   std::vector<Eigen::Isometry3d> X_W_bodies;  ///< dynamic environment bodies, scene order
 };
 
+/// Why a replay did not hold, by the phase that failed (classifyLiftOutcome says how each is told
+/// apart). A simulation fault is not a drop: the verdict says the simulator failed, not the grasp.
+enum class LiftFailure {
+  None,                ///< held
+  SimulationFault,     ///< the simulation stopped (non-finite, exploded), a contact penetrated
+                       ///< deeper than `max_penetration`, or the object left a hand faster than
+                       ///< gravity and the hand's motion can make it (thrown)
+  PushedWhileClosing,  ///< the closing fingers moved the object more than `max_slip`
+  ArmCouldNotFollow,   ///< the hands themselves rose less than min_rise_fraction of the lift
+  LeftBehind,          ///< the hand slid off before the object had risen a tenth of the lift
+  SlippedDuringLift,   ///< the object rose with the hand, then slipped before the lift ended
+  SlippedInHold,       ///< moved >= max_slip relative to a hand in the hold (or shake)
+  TurnedInHold,        ///< turned >= max_rotation_deg relative to a hand in the hold (or shake)
+};
+
+/// "none", "simulation_fault", "pushed_while_closing", "arm_could_not_follow", "left_behind",
+/// "slipped_during_lift", "slipped_in_hold", "turned_in_hold".
+const char* toString(LiftFailure failure);
+
 struct LiftVerdict {
   bool held = false;
+  LiftFailure failure = LiftFailure::None;
+  std::string failed_phase;   ///< the phase in which it failed ("" when held)
   std::string reason;         ///< "held", or why not ("object rose 0.001 m of 0.100 m", ...)
   std::string status = "ok";  ///< SimStatus of the run
   double rise_m = 0.0;        ///< object rise from the lift start to the end
@@ -133,6 +163,14 @@ struct LiftVerdict {
   double tracking_error_rad = 0.0;    ///< max |commanded - measured| of the arm joints, approach and lift
   double grip_force_n = 0.0;          ///< mean sum of hand -> object normal forces during the hold
   int hand_contacts = 0;              ///< hand-object contact points after settling
+  int planned_contacts = 0;           ///< the contacts the planner scored (all hands)
+  double closing_displacement_m = 0;  ///< largest object displacement from the close start to the settle end
+  double hand_rise_m = 0.0;           ///< rise of the lowest hand's GCP over the lift (measured)
+  double hand_rise_commanded_m = 0.0; ///< the same at the commanded configuration
+  double lift_tracking_error_rad = 0; ///< max |commanded - measured| of the arm joints during the lift
+  double lift_duration_s = 0.0;       ///< the lift profile's length
+  double rise_at_drop_m = 0.0;        ///< object rise when the slip first exceeded max_slip
+  std::optional<double> thrown_s;     ///< simulated time at which the object was thrown (a fault)
   double sim_time_s = 0.0;
   double wall_time_s = 0.0;
   double object_rest_s = 0.0;         ///< simulated time the object spent at rest (approach, rest_object)
@@ -150,6 +188,26 @@ void validatePlanForScene(const Scene& scene, const Plan& plan, const std::strin
 /// Runs the lift test (validates first, so it throws Error on bad input like the above).
 LiftVerdict runLiftTest(const Scene& scene, const Plan& plan, const LiftTestOptions& options = {},
                         const std::string& where = "plan");
+
+/// A grasp whose verdict flips under small perturbations is marginal: the same replay with the
+/// object's friction at 0.8 and 1.2 times the scene's (the spread of μ measurements of one pair
+/// of materials) and with half the time step.
+enum class Robustness { Held, Marginal, Dropped };
+const char* toString(Robustness r);  ///< "held", "marginal", "dropped"
+
+struct RobustnessVerdict {
+  Robustness robustness = Robustness::Dropped;  ///< held: every variant held; dropped: none did
+  std::vector<std::pair<std::string, LiftVerdict>> variants;  ///< "nominal", "mu x0.8", "mu x1.2", "dt / 2"
+};
+
+/// Runs the lift test on the nominal scene and options and on each perturbation.
+RobustnessVerdict judgeRobustness(const Scene& scene, const Plan& plan, const LiftTestOptions& options = {},
+                                  const std::string& where = "plan");
+
+/// Sets v.failure, v.failed_phase and v.reason from the measured figures of a finished replay
+/// (v.held, status, penetration, thrown, closing displacement, hand rise, drop time, rise, slip,
+/// rotation), in that order of precedence; `lift` is the scene's lift height.
+void classifyLiftOutcome(LiftVerdict& v, const LiftTestOptions& options, double lift);
 
 /// The verdict as a JSON object (the issue's keys first; drop_time_s is null when nothing dropped).
 std::string verdictToJson(const LiftVerdict& verdict, bool include_frames = false);

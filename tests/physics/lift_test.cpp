@@ -67,6 +67,13 @@ TEST(LiftTest, PlannedGraspHolds) {
   EXPECT_LT(v.max_penetration_m, 0.002);
   // Joint tracking during approach and lift (the tracking suite argues the bound).
   EXPECT_LT(v.tracking_error_rad, 0.005);
+  EXPECT_EQ(v.failure, LiftFailure::None);
+  EXPECT_EQ(v.failed_phase, "");
+  // The fingers close together onto the planned contacts: the 0.3 kg bottle moves 12.9 mm
+  // (measured), inside the 2 cm that counts as a slip; the hands rise the whole lift.
+  EXPECT_LT(v.closing_displacement_m, 0.02);
+  EXPECT_NEAR(v.hand_rise_m, sprayBottle().scene->task.lift_height, 0.005);
+  EXPECT_GT(v.planned_contacts, 0);
   const std::vector<std::string> phases = {"approach", "close", "settle", "lift", "hold"};
   ASSERT_EQ(v.phases.size(), phases.size());
   for (std::size_t i = 0; i < phases.size(); ++i) EXPECT_EQ(v.phases[i].first, phases[i]);
@@ -88,6 +95,101 @@ TEST(LiftTest, OpenHandDrops) {
   EXPECT_FALSE(v.held);
   EXPECT_LT(v.rise_m, 0.02);
   EXPECT_TRUE(v.drop_time_s.has_value());
+  EXPECT_EQ(v.failure, LiftFailure::LeftBehind) << v.reason;
+  EXPECT_EQ(v.failed_phase, "lift");
+}
+
+// μ = 0.05 (robot links 1.0, the product rule: 0.05 at every hand contact): the ~56 N of squeeze
+// give at most 0.05 * 56 N = 2.8 N of friction against the 2.9 N weight plus 0.15 N for the lift's
+// 0.5 m/s^2, so the bottle must slide out while the hand rises.
+TEST(LiftTest, NearlyFrictionlessDrops) {
+  Scene slick = *sprayBottle().scene;
+  slick.object.friction = 0.05;
+  const LiftVerdict v = runLiftTest(slick, sprayBottle().plan, shortHold());
+  EXPECT_FALSE(v.held) << v.reason;
+  EXPECT_LT(v.rise_m, 0.05);
+  EXPECT_NE(v.failure, LiftFailure::SimulationFault) << v.reason;
+}
+
+// Robustness: the Panda-like pinch of the mug (seed 4) holds in every perturbed replay; the
+// spray bottle's five-finger grasp is marginal — at 0.8 μ (0.48) the closing fingers push the
+// bottle 25 mm before the grasp forms and it slips 42 mm in the hold (measured). The nominal
+// variant is the plain lift test's replay.
+TEST(LiftTest, RobustnessTellsRobustFromMarginalGrasps) {
+  LiftTestOptions o;
+  o.hold_time = 1.0;
+  const auto mug_scene = loadScene(test::sourcePath("scenes/panda_table_mug.yaml"));
+  const Plan mug = loadPlan(test::sourcePath("tests/physics/data/panda_table_mug.seed4.plan.json"));
+  const RobustnessVerdict robust = judgeRobustness(*mug_scene, mug, o);
+  ASSERT_EQ(robust.variants.size(), 4u);
+  for (const auto& [name, v] : robust.variants) EXPECT_TRUE(v.held) << name << ": " << v.reason;
+  EXPECT_EQ(robust.robustness, Robustness::Held);
+
+  const RobustnessVerdict bottle = judgeRobustness(*sprayBottle().scene, sprayBottle().plan, o);
+  ASSERT_EQ(bottle.variants.size(), 4u);
+  EXPECT_EQ(bottle.variants[0].first, "nominal");
+  EXPECT_EQ(bottle.variants[0].second.final_object_pose.matrix(),
+            runLiftTest(*sprayBottle().scene, sprayBottle().plan, o).final_object_pose.matrix());
+  EXPECT_TRUE(bottle.variants[0].second.held);
+  EXPECT_EQ(bottle.variants[1].first, "mu x0.8");
+  EXPECT_FALSE(bottle.variants[1].second.held);
+  EXPECT_EQ(bottle.variants[1].second.failure, LiftFailure::PushedWhileClosing) << bottle.variants[1].second.reason;
+  EXPECT_EQ(bottle.robustness, Robustness::Marginal);
+}
+
+// The verdict's explanation, from the measured figures alone: each failure is told apart by the
+// first rule that applies (lift_test.h), faults before drops.
+TEST(LiftVerdictClassification, EachFailureByItsFirstRule) {
+  const LiftTestOptions o;
+  const double lift = 0.1;
+  auto base = [] {
+    LiftVerdict v;
+    v.phases = {{"approach", 0.0}, {"close", 2.0}, {"settle", 3.0}, {"lift", 3.5}, {"hold", 4.7}};
+    v.hand_rise_m = 0.1;
+    v.lift_duration_s = 1.2;
+    return v;
+  };
+  auto failure = [&](LiftVerdict v) {
+    classifyLiftOutcome(v, o, lift);
+    return v.failure;
+  };
+  LiftVerdict held = base();
+  held.held = true;
+  held.rise_m = 0.1;
+  EXPECT_EQ(failure(held), LiftFailure::None);
+  LiftVerdict deep = held;
+  deep.max_penetration_m = 0.014;  // reference_can seed 15 (measured)
+  EXPECT_EQ(failure(deep), LiftFailure::SimulationFault) << "a fault even when the object stayed";
+  LiftVerdict exploded = base();
+  exploded.status = "exploded";
+  EXPECT_EQ(failure(exploded), LiftFailure::SimulationFault);
+  LiftVerdict thrown = base();
+  thrown.thrown_s = 5.3;
+  classifyLiftOutcome(thrown, o, lift);
+  EXPECT_EQ(thrown.failure, LiftFailure::SimulationFault);
+  EXPECT_EQ(thrown.failed_phase, "hold");
+  LiftVerdict pushed = base();
+  pushed.closing_displacement_m = 0.03;
+  EXPECT_EQ(failure(pushed), LiftFailure::PushedWhileClosing);
+  LiftVerdict arm = base();
+  arm.hand_rise_m = 0.03;
+  EXPECT_EQ(failure(arm), LiftFailure::ArmCouldNotFollow);
+  LiftVerdict behind = base();
+  behind.drop_time_s = 0.2;
+  behind.rise_at_drop_m = 0.002;
+  EXPECT_EQ(failure(behind), LiftFailure::LeftBehind);
+  LiftVerdict slid = behind;
+  slid.rise_at_drop_m = 0.03;
+  EXPECT_EQ(failure(slid), LiftFailure::SlippedDuringLift);
+  LiftVerdict hold_slip = base();
+  hold_slip.rise_m = 0.1;
+  hold_slip.drop_time_s = 2.0;  // after the 1.2 s lift
+  hold_slip.slip_m = 0.03;
+  EXPECT_EQ(failure(hold_slip), LiftFailure::SlippedInHold);
+  LiftVerdict turned = base();
+  turned.rise_m = 0.1;
+  turned.rotation_deg = 15.0;
+  EXPECT_EQ(failure(turned), LiftFailure::TurnedInHold);
 }
 
 // One finger closes, the others are limp from the close on (no motor: the stack notes found

@@ -84,8 +84,9 @@ int runRun(const RunOptions& o) {
   std::ofstream f(verdict_file);
   if (!f) throw Error(verdict_file, "cannot open for writing");
   f << verdictToJson(v) << '\n';
-  std::cout << "simulate: " << (v.held ? "HELD" : "DROPPED") << " (" << v.reason << ", rise " << v.rise_m << " m, slip " << v.slip_m
-            << " m) -> " << verdict_file << '\n';
+  std::cout << "simulate: " << (v.failure == LiftFailure::SimulationFault ? "SIMULATION FAULT" : v.held ? "HELD" : "DROPPED") << " ("
+            << v.reason << "; " << v.hand_contacts << " of " << v.planned_contacts << " planned contacts, slip in the hold "
+            << v.slip_m << " m) -> " << verdict_file << '\n';
   std::cout.flush();  // the frame writer reports on stderr: keep the lines in order when piped
   if (!o.frames.dir.empty()) writeReplayFrames(*scene, v, o.frames, "run");
   return v.held ? 0 : 1;

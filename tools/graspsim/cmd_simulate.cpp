@@ -2,12 +2,15 @@
 // robot in Bullet — approach, close, settle, lift by the scene's lift height, hold 3 s,
 // optionally shake — and prints the verdict. Exit 0 held, 1 dropped, 2 bad input (a plan for
 // another scene, unknown joints, waypoints of the wrong width: one line naming file and field).
+// --robustness replays it under perturbations too (held / marginal / dropped).
 
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
 
 #include "cli_util.h"
 #include "commands.h"
@@ -22,7 +25,8 @@ namespace {
 
 struct SimulateOptions {
   std::string scene, plan, out;
-  bool shake = false, json = false;
+  bool shake = false, json = false, robustness = false;
+  double dt = LiftTestOptions{}.sim.time_step;
   double grip_effort = 0.0;  // 0: the rule (a quarter of each finger joint's URDF effort)
   double hold_time = LiftTestOptions{}.hold_time;
   double record_interval = 1.0 / 30.0;
@@ -33,6 +37,9 @@ struct SimulateOptions {
 int runSimulate(const SimulateOptions& o) {
   if (!(o.grip_effort >= 0.0)) throw Error("--grip-effort", "must not be negative");
   if (!(o.hold_time >= 0.0)) throw Error("--hold", "must not be negative");
+  // Bullet's contacts need a step well below the fingers' contact time scale; 10 ms is where
+  // the finger contacts of the test scenes stop resolving, 10 us makes a replay take hours.
+  if (!(o.dt >= 1e-5 && o.dt <= 1e-2)) throw Error("--dt", "must be within [1e-5, 0.01] s");
   const auto scene = loadScene(o.scene);
   const Plan plan = loadPlan(o.plan);
   LiftTestOptions lo;
@@ -40,16 +47,29 @@ int runSimulate(const SimulateOptions& o) {
   lo.grip_effort = o.grip_effort;
   lo.hold_time = o.hold_time;
   lo.preshape = o.preshape;
+  lo.sim.time_step = o.dt;
   checkFrameOutput(o.frames);
   lo.record_interval = !o.frames.dir.empty() ? 1.0 / o.frames.fps : (o.out.empty() ? 0.0 : o.record_interval);
-  const LiftVerdict v = runLiftTest(*scene, plan, lo, o.plan);
+  std::optional<RobustnessVerdict> robust;
+  if (o.robustness) robust = judgeRobustness(*scene, plan, lo, o.plan);
+  const LiftVerdict v = robust ? robust->variants.front().second : runLiftTest(*scene, plan, lo, o.plan);
+  std::string json = verdictToJson(v);
+  if (robust) {
+    nlohmann::ordered_json j = nlohmann::ordered_json::parse(json);
+    nlohmann::ordered_json r;
+    r["verdict"] = toString(robust->robustness);
+    for (const auto& [name, rv] : robust->variants)
+      r["variants"].push_back({{"variant", name}, {"held", rv.held}, {"failure", toString(rv.failure)}, {"reason", rv.reason}});
+    j["robustness"] = r;
+    json = j.dump(1);
+  }
 
   if (!o.out.empty()) {
     std::filesystem::create_directories(o.out);
     const auto path = std::filesystem::path(o.out) / "verdict.json";
     std::ofstream f(path);
     if (!f) throw Error(path.string(), "cannot open for writing");
-    f << verdictToJson(v) << '\n';
+    f << json << '\n';
     const auto frames = std::filesystem::path(o.out) / "replay.json";
     std::ofstream g(frames);
     if (!g) throw Error(frames.string(), "cannot open for writing");
@@ -57,13 +77,22 @@ int runSimulate(const SimulateOptions& o) {
   }
   if (!o.frames.dir.empty()) writeReplayFrames(*scene, v, o.frames, "simulate");
   if (o.json) {
-    std::cout << verdictToJson(v) << '\n';
+    std::cout << json << '\n';
   } else {
-    std::printf("%s: %s (rise %.3f m, slip %.4f m, rotation %.2f deg, grip %.1f N, %.2f s simulated in %.2f s)\n",
-                v.held ? "HELD" : "DROPPED", v.reason.c_str(), v.rise_m, v.slip_m, v.rotation_deg, v.grip_force_n, v.sim_time_s,
-                v.wall_time_s);
+    std::printf("%s: %s (rise %.3f m, slip %.4f m, rotation %.2f deg, grip %.1f N, %d of %d planned contacts, "
+                "pushed %.4f m while closing, %.2f s simulated in %.2f s)\n",
+                v.failure == LiftFailure::SimulationFault ? "SIMULATION FAULT" : v.held ? "HELD" : "DROPPED", v.reason.c_str(),
+                v.rise_m, v.slip_m, v.rotation_deg, v.grip_force_n, v.hand_contacts, v.planned_contacts,
+                v.closing_displacement_m, v.sim_time_s, v.wall_time_s);
+    if (robust) {
+      std::printf("robustness: %s (", toString(robust->robustness));
+      for (std::size_t i = 0; i < robust->variants.size(); ++i)
+        std::printf("%s%s %s", i ? ", " : "", robust->variants[i].first.c_str(), robust->variants[i].second.held ? "held" : "dropped");
+      std::printf(")\n");
+    }
   }
-  return v.held ? 0 : 1;
+  // A marginal grasp is not a held one: the exit status follows the strictest answer asked for.
+  return (robust ? robust->robustness == Robustness::Held : v.held) ? 0 : 1;
 }
 
 }  // namespace
@@ -81,6 +110,10 @@ void addSimulateCommand(CLI::App& root, int& exit_code) {
                   "Finger motor effort, N m (revolute) or N (prismatic), capped at the URDF effort; "
                   "default: a quarter of each finger joint's URDF effort");
   sub->add_option("--hold", o->hold_time, "Hold time in s")->capture_default_str();
+  sub->add_option("--dt", o->dt, "Simulation time step in s")->capture_default_str();
+  sub->add_flag("--robustness", o->robustness,
+                "Also replay with the object's friction x0.8 and x1.2 and with half the time step: held (all hold), "
+                "marginal (some do) or dropped (none do); exit 0 only when all hold");
   sub->add_option("--preshape", o->preshape, "Hand preshape during the approach (default: the plan's, else the hand's first)");
   addFrameOptions(*sub, o->frames);
   sub->callback([o, &exit_code] { exit_code = runSimulate(*o); });
