@@ -1,6 +1,7 @@
 #include "robot/robot.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
 
 #include "core/error.h"
@@ -62,9 +63,28 @@ int requireFrameField(const RobotModel& m, const YamlReader& field) {
   return f;
 }
 
+std::string fmtNumber(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
+/// A grip effort must be a force the joint's motor can give: > 0 and at most the URDF effort
+/// limit (a joint without one cannot be checked, so it cannot have a grip). `field` is where the
+/// value was written (the joint's own field or the hand's default).
+void checkGripEffort(const Joint& joint, double grip, const YamlReader& field) {
+  const char* unit = joint.type == JointType::Prismatic ? " N" : " N m";
+  if (!(grip > 0.0)) field.fail("must be > 0 (joint " + joint.name + ")");
+  if (!(joint.max_effort > 0.0))
+    field.fail("joint " + joint.name + " has no effort limit in the URDF (<limit effort=...>) to check the grip against");
+  if (grip > joint.max_effort)
+    field.fail(fmtNumber(grip) + unit + " exceeds joint " + joint.name + "'s URDF effort limit " + fmtNumber(joint.max_effort) + unit);
+}
+
 HandSpec readHand(Robot& robot, const std::string& name, const YamlReader& h) {
   RobotModel& m = robot.model;
-  h.allowKeys({"groups", "base_link", "tcp", "gcp", "approach", "static_links", "fingers", "contact_links", "contact_model", "patch_points", "preshapes"});
+  h.allowKeys({"groups", "base_link", "tcp", "gcp", "approach", "static_links", "fingers", "contact_links", "contact_model", "patch_points",
+               "grip_effort", "preshapes"});
   HandSpec hand;
   hand.name = name;
   hand.groups = h["groups"].strings();
@@ -80,6 +100,13 @@ HandSpec readHand(Robot& robot, const std::string& name, const YamlReader& h) {
   if (h.has("static_links"))
     for (std::size_t i = 0; i < h["static_links"].size(); ++i) hand.static_links.push_back(requireLink(m, h["static_links"].at(i)));
 
+  // The hand's grip effort applies to every finger joint without its own (checked per joint below).
+  std::optional<double> hand_grip;
+  if (h.has("grip_effort")) {
+    hand_grip = h["grip_effort"].number();
+    if (!(*hand_grip > 0.0)) h["grip_effort"].fail("must be > 0");
+  }
+
   const YamlReader fingers = h["fingers"];
   if (!fingers.isSequence() || fingers.size() == 0) fingers.fail("expected a non-empty list of fingers");
   for (std::size_t i = 0; i < fingers.size(); ++i) {
@@ -91,7 +118,7 @@ HandSpec readHand(Robot& robot, const std::string& name, const YamlReader& h) {
     if (!joints.isSequence() || joints.size() == 0) joints.fail("expected a non-empty list of joints");
     for (std::size_t k = 0; k < joints.size(); ++k) {
       const YamlReader jf = joints.at(k);
-      jf.allowKeys({"joint", "direction", "stop_on_palm"});
+      jf.allowKeys({"joint", "direction", "stop_on_palm", "grip_effort"});
       FingerJoint fj;
       const std::string jn = jf["joint"].string();
       fj.joint = m.findJoint(jn);
@@ -101,6 +128,13 @@ HandSpec readHand(Robot& robot, const std::string& name, const YamlReader& h) {
       fj.direction = jf.has("direction") ? jf["direction"].number() : 1.0;
       if (fj.direction != 1.0 && fj.direction != -1.0) jf["direction"].fail("must be 1 or -1");
       fj.stop_on_palm = jf.has("stop_on_palm") ? jf["stop_on_palm"].boolean() : true;
+      if (jf.has("grip_effort")) {
+        fj.grip_effort = jf["grip_effort"].number();
+        checkGripEffort(m.joints[fj.joint], *fj.grip_effort, jf["grip_effort"]);
+      } else if (hand_grip) {
+        fj.grip_effort = hand_grip;
+        checkGripEffort(m.joints[fj.joint], *hand_grip, h["grip_effort"]);
+      }
       finger.joints.push_back(fj);
     }
     hand.fingers.push_back(finger);

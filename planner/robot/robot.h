@@ -5,6 +5,7 @@
 
 #include <map>
 #include <memory>
+#include <optional>
 #include <set>
 #include <string>
 #include <utility>
@@ -20,6 +21,12 @@ struct FingerJoint {
   int q_index = -1;          ///< index in the full configuration
   double direction = 1.0;    ///< +1 closes toward the upper limit, -1 toward the lower
   bool stop_on_palm = true;  ///< contact with a static hand link stops this joint
+  /// What the joint's motor presses with once its finger stalls on the object (N m for a
+  /// revolute joint, N for a prismatic one): the joint's `grip_effort`, else its hand's; nullopt
+  /// if the hand description gives neither. 0 < grip_effort <= the URDF effort limit. One grip
+  /// model for the lift test (sim/dynamics/lift_test.h) and the lift criterion
+  /// (grasp/lift_criterion.h), so that the planner predicts with the forces the simulator applies.
+  std::optional<double> grip_effort;
 };
 
 struct Finger {

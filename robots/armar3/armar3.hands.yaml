@@ -47,26 +47,32 @@ hands:
     gcp: GCP_R
     approach: [0, 0, 1]
     static_links: [Hand_Palm_1_R, Hand_Palm_2_R]
+    # Grip (robots/README.md, "Grip"): ~10 N at a fingertip, as real hands of this size press
+    # (DLR/HIT hand 10 N; a human finger 0.6-1.0 N m per joint). Torque = force x lever arm:
+    # J1 to the fingertip 59 mm (index, middle, thumb distal links) -> 0.6 N m, the hand's default;
+    # J0 to the tip of the straight finger 40.2 + 59 = 99 mm -> 1.0 N m, each J0's own value.
+    # Both below the URDF's 2 N m.
+    grip_effort: 0.6
     fingers:
       - name: thumb
         joints:
-          - {joint: Thumb_R_J0, direction: 1, stop_on_palm: false}
+          - {joint: Thumb_R_J0, direction: 1, stop_on_palm: false, grip_effort: 1.0}
           - {joint: Thumb_R_J1, direction: 1}
       - name: index
         joints:
-          - {joint: Index_R_J0, direction: 1, stop_on_palm: false}
+          - {joint: Index_R_J0, direction: 1, stop_on_palm: false, grip_effort: 1.0}
           - {joint: Index_R_J1, direction: 1}
       - name: middle
         joints:
-          - {joint: Middle_R_J0, direction: 1, stop_on_palm: false}
+          - {joint: Middle_R_J0, direction: 1, stop_on_palm: false, grip_effort: 1.0}
           - {joint: Middle_R_J1, direction: 1}
       - name: ring
         joints:
-          - {joint: Ring_R_J0, direction: 1, stop_on_palm: false}
+          - {joint: Ring_R_J0, direction: 1, stop_on_palm: false, grip_effort: 1.0}
           - {joint: Ring_R_J1, direction: 1}
       - name: pinky
         joints:
-          - {joint: Pinky_R_J0, direction: 1, stop_on_palm: false}
+          - {joint: Pinky_R_J0, direction: 1, stop_on_palm: false, grip_effort: 1.0}
           - {joint: Pinky_R_J1, direction: 1}
     contact_links: [Thumb_R_J0, Thumb_R_J1, Index_R_J0, Index_R_J1, Middle_R_J0, Middle_R_J1,
                     Ring_R_J0, Ring_R_J1, Pinky_R_J0, Pinky_R_J1]
@@ -82,26 +88,27 @@ hands:
     gcp: GCP_L
     approach: [0, 0, 1]
     static_links: [Hand_Palm_1_L, Hand_Palm_2_L]
+    grip_effort: 0.6                # as the right hand
     fingers:
       - name: thumb
         joints:
-          - {joint: Thumb_L_J0, direction: 1, stop_on_palm: false}
+          - {joint: Thumb_L_J0, direction: 1, stop_on_palm: false, grip_effort: 1.0}
           - {joint: Thumb_L_J1, direction: 1}
       - name: index
         joints:
-          - {joint: Index_L_J0, direction: 1, stop_on_palm: false}
+          - {joint: Index_L_J0, direction: 1, stop_on_palm: false, grip_effort: 1.0}
           - {joint: Index_L_J1, direction: 1}
       - name: middle
         joints:
-          - {joint: Middle_L_J0, direction: 1, stop_on_palm: false}
+          - {joint: Middle_L_J0, direction: 1, stop_on_palm: false, grip_effort: 1.0}
           - {joint: Middle_L_J1, direction: 1}
       - name: ring
         joints:
-          - {joint: Ring_L_J0, direction: 1, stop_on_palm: false}
+          - {joint: Ring_L_J0, direction: 1, stop_on_palm: false, grip_effort: 1.0}
           - {joint: Ring_L_J1, direction: 1}
       - name: pinky
         joints:
-          - {joint: Pinky_L_J0, direction: 1, stop_on_palm: false}
+          - {joint: Pinky_L_J0, direction: 1, stop_on_palm: false, grip_effort: 1.0}
           - {joint: Pinky_L_J1, direction: 1}
     contact_links: [Thumb_L_J0, Thumb_L_J1, Index_L_J0, Index_L_J1, Middle_L_J0, Middle_L_J1,
                     Ring_L_J0, Ring_L_J1, Pinky_L_J0, Pinky_L_J1]

@@ -31,6 +31,9 @@ hands:
         joints:
           - {joint: panda_finger_joint_right, direction: -1, stop_on_palm: false}
     contact_links: [panda_finger_left, panda_finger_right]
+    # Grip (robots/README.md, "Grip"): 20 N per pad, the default grasp force of frankx (a Franka
+    # client library), within the real gripper's 70 N continuous rating (the URDF's effort limit).
+    grip_effort: 20
     # Flat pads touch along a line or an area: several contacts per pad (robots/README.md).
     contact_model: patch
     patch_points: 4

@@ -110,6 +110,8 @@ void validatePlanForScene(const Scene& scene, const Plan& plan, const std::strin
 
 LiftVerdict runLiftTest(const Scene& scene, const Plan& plan, const LiftTestOptions& opt, const std::string& where) {
   const auto wall_start = std::chrono::steady_clock::now();
+  if (opt.grip_effort && !(std::isfinite(*opt.grip_effort) && *opt.grip_effort > 0.0))
+    throw Error("grip_effort", "must be a finite number > 0, got " + fmt(*opt.grip_effort));
   validatePlanForScene(scene, plan, where);
   const Robot& robot = *scene.robot;
   const RobotModel& model = robot.model;
@@ -173,10 +175,19 @@ LiftVerdict runLiftTest(const Scene& scene, const Plan& plan, const LiftTestOpti
         const Joint& joint = jointOf(c.q);
         const double margin = joint.type == JointType::Prismatic ? opt.squeeze_margin_prismatic : opt.squeeze_margin;
         c.target = std::clamp(closed + margin * fj.direction, lower[c.q], upper[c.q]);
-        if (!(joint.max_effort > 0))
-          throw Error(model.source, "joint " + joint.name + ": a finger joint needs an effort limit > 0 (<limit effort=...>) "
-                                    "for the lift test's grip");
-        c.effort = opt.grip_effort > 0 ? std::min(opt.grip_effort, joint.max_effort) : opt.grip_effort_fraction * joint.max_effort;
+        // The grip: the hand description's (one grip model for the planner and the simulator),
+        // or the option's override, which the motor cannot exceed.
+        if (opt.grip_effort) {
+          if (!(joint.max_effort > 0))
+            throw Error(model.source, "joint " + joint.name + ": a finger joint needs an effort limit > 0 (<limit effort=...>) "
+                                      "for the lift test's grip");
+          c.effort = std::min(*opt.grip_effort, joint.max_effort);
+        } else if (fj.grip_effort) {
+          c.effort = *fj.grip_effort;
+        } else {
+          throw Error(robot.hands_source, "hands." + hand.name + ": finger joint " + joint.name +
+                                              " has no grip_effort (nor has the hand); the lift test needs the grip (robots/README.md)");
+        }
         if (opt.mutation == HandMutation::Open) c.closed = c.target = c.open;
         if (opt.mutation == HandMutation::OneFinger && static_cast<int>(f) != opt.active_finger) c.limp = true;
         fingers.push_back(c);

@@ -24,14 +24,12 @@
 //     finger joint, `squeeze_margin_prismatic` m for a prismatic one) at the joint's velocity
 //     limit. Once a finger stalls on the object its motor saturates and presses with its grip
 //     effort — N m for a revolute joint, N for a prismatic one, the unit of the joint's URDF
-//     effort limit. The rule: grip effort = `grip_effort_fraction` (1/4) of the finger joint's
-//     URDF effort (or `grip_effort`, if set, capped at it). ARMAR-III's finger joints (2 N m)
-//     press with 0.5 N m: divided by the lever arm to the contact (0.02-0.06 m) ~8-25 N per
-//     joint; the spray bottle's five-finger grasp measured 56 N in all against a 2.9 N weight at
-//     μ = 0.6. The Panda-like's prismatic fingers (70 N, the real gripper's rated continuous
-//     force) press with 17.5 N each: a pinch holds while 2 μ F > m (g + a_lift), for the 0.25 kg
-//     mug at μ = 0.6 F > 2.2 N, so 17.5 N is 8x that — the reserve an off-centre pinch needs,
-//     whose weight also twists the object about the pads (torsional friction, simulation.h).
+//     effort limit. The grip effort is the hand description's (`grip_effort` per finger joint or
+//     per hand, robots/README.md, where the defaults are argued: ARMAR-III 0.6 N m at the distal
+//     and 1.0 N m at the proximal joints, ~10 N at a fingertip; the Panda-like gripper 20 N per
+//     pad), the same numbers the planner's lift criterion (grasp/lift_criterion.h) plans with.
+//     `grip_effort`, if set, overrides it for every finger joint (sensitivity studies), capped at
+//     the joint's URDF effort. A finger joint with neither is an error.
 //     LiftVerdict::grip_force_n reports the measured sum of hand -> object normal forces
 //     during the hold.
 //  3. settle   — `settle_time` with everything held.
@@ -73,11 +71,9 @@ struct LiftTestOptions {
   bool lock_unused_joints = true;   ///< joints outside the plan's groups and hands are locked
   double max_acceleration = 10.0;   ///< rad/s^2 (or m/s^2) for retiming; the URDF has none
   double arm_kp = 0.2;              ///< motor position gain (fraction of the error per step)
-  /// Finger motor effort as a fraction of each finger joint's URDF effort limit (the rule above).
-  double grip_effort_fraction = 0.25;
-  /// > 0: this effort for every finger joint instead (N m revolute, N prismatic), capped at the
-  /// joint's URDF effort.
-  double grip_effort = 0.0;
+  /// Set: this effort for every finger joint instead of the hand description's grip (N m
+  /// revolute, N prismatic; > 0), capped at the joint's URDF effort. For sensitivity studies.
+  std::optional<double> grip_effort;
   double squeeze_margin = 0.3;             ///< rad past the planned closed value (revolute fingers)
   /// m past the planned closed value (prismatic fingers): 1 cm asks the motor for
   /// kp * 0.01 m / dt = 2 m/s, ten times the fingers' speed, so it stays saturated at the grip

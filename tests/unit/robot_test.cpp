@@ -22,7 +22,13 @@ TEST(ArmarHands, HandDescriptionIsComplete) {
   for (const char* name : {"right", "left"}) {
     const HandSpec& h = robot->requireHand(name, "t");
     EXPECT_EQ(h.fingers.size(), 5u) << name;
-    for (const auto& f : h.fingers) EXPECT_EQ(f.joints.size(), 2u) << f.name;
+    for (const auto& f : h.fingers) {
+      EXPECT_EQ(f.joints.size(), 2u) << f.name;
+      // The grip (robots/README.md): J0 its own 1.0 N m, J1 the hand's 0.6 N m.
+      ASSERT_TRUE(f.joints[0].grip_effort && f.joints[1].grip_effort) << f.name;
+      EXPECT_EQ(*f.joints[0].grip_effort, 1.0) << f.name;
+      EXPECT_EQ(*f.joints[1].grip_effort, 0.6) << f.name;
+    }
     EXPECT_EQ(h.contact_links.size(), 10u);
     EXPECT_EQ(h.static_links.size(), 2u);
     EXPECT_GE(h.preshapes.size(), 2u);
@@ -133,6 +139,28 @@ TEST(BadRobotInput, HandDescriptionProblemsNameTheField) {
                 .find("hands.h.contact_model: expected point or patch, got 'soft'"),
             std::string::npos);
   EXPECT_NE(errorOf([&] { loadRobot(urdf, hands(handWith("j1") + "    patch_points: 0\n")); }).find("hands.h.patch_points: expected 1-16"),
+            std::string::npos);
+
+  // The grip: optional; a hand default, a joint's own value wins; > 0, finite, <= the URDF's
+  // effort limit (1 N m for j1 here).
+  EXPECT_FALSE(loadRobot(urdf, hands(handWith("j1")))->hands.front().fingers[0].joints[0].grip_effort);
+  EXPECT_EQ(*loadRobot(urdf, hands(handWith("j1") + "    grip_effort: 0.4\n"))->hands.front().fingers[0].joints[0].grip_effort, 0.4);
+  EXPECT_EQ(*loadRobot(urdf, hands(handWith("j1, grip_effort: 0.7") + "    grip_effort: 0.4\n"))->hands.front().fingers[0].joints[0].grip_effort,
+            0.7);
+  EXPECT_EQ(*loadRobot(urdf, hands(handWith("j1, grip_effort: 1")))->hands.front().fingers[0].joints[0].grip_effort, 1.0);
+  EXPECT_NE(errorOf([&] { loadRobot(urdf, hands(handWith("j1, grip_effort: 0"))); })
+                .find("r.hands.yaml: hands.h.fingers[0].joints[0].grip_effort: must be > 0"),
+            std::string::npos);
+  EXPECT_NE(errorOf([&] { loadRobot(urdf, hands(handWith("j1, grip_effort: .nan"))); })
+                .find("hands.h.fingers[0].joints[0].grip_effort: must be finite"),
+            std::string::npos);
+  EXPECT_NE(errorOf([&] { loadRobot(urdf, hands(handWith("j1, grip_effort: 1.5"))); })
+                .find("hands.h.fingers[0].joints[0].grip_effort: 1.5 N m exceeds joint j1's URDF effort limit 1 N m"),
+            std::string::npos);
+  EXPECT_NE(errorOf([&] { loadRobot(urdf, hands(handWith("j1") + "    grip_effort: 2\n")); })
+                .find("r.hands.yaml: hands.h.grip_effort: 2 N m exceeds joint j1's URDF effort limit"),
+            std::string::npos);
+  EXPECT_NE(errorOf([&] { loadRobot(urdf, hands(handWith("j1") + "    grip_effort: -1\n")); }).find("hands.h.grip_effort: must be > 0"),
             std::string::npos);
 }
 

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "cli_util.h"
 #include "commands.h"
@@ -23,7 +24,7 @@ namespace {
 struct SimulateOptions {
   std::string scene, plan, out;
   bool shake = false, json = false;
-  double grip_effort = 0.0;  // 0: the rule (a quarter of each finger joint's URDF effort)
+  std::optional<double> grip_effort;  // unset: the hand description's grip
   double hold_time = LiftTestOptions{}.hold_time;
   double record_interval = 1.0 / 30.0;
   std::string preshape;
@@ -31,7 +32,7 @@ struct SimulateOptions {
 };
 
 int runSimulate(const SimulateOptions& o) {
-  if (!(o.grip_effort >= 0.0)) throw Error("--grip-effort", "must not be negative");
+  if (o.grip_effort && !(*o.grip_effort > 0.0)) throw Error("--grip-effort", "must be > 0");
   if (!(o.hold_time >= 0.0)) throw Error("--hold", "must not be negative");
   const auto scene = loadScene(o.scene);
   const Plan plan = loadPlan(o.plan);
@@ -77,9 +78,9 @@ void addSimulateCommand(CLI::App& root, int& exit_code) {
   sub->add_flag("--shake", o->shake, "Shake the hand along x, y and z after the hold");
   sub->add_flag("--json", o->json, "Print the verdict as JSON");
   sub->add_option("--out", o->out, "Write verdict.json and replay.json (recorded frames) into this directory");
-  sub->add_option("--grip-effort,--grip-torque", o->grip_effort,
-                  "Finger motor effort, N m (revolute) or N (prismatic), capped at the URDF effort; "
-                  "default: a quarter of each finger joint's URDF effort");
+  sub->add_option_function<double>("--grip-effort,--grip-torque", [o](const double& v) { o->grip_effort = v; },
+                  "Finger motor effort for every finger joint, N m (revolute) or N (prismatic), capped at the URDF "
+                  "effort; default: each joint's grip_effort from the hand description");
   sub->add_option("--hold", o->hold_time, "Hold time in s")->capture_default_str();
   sub->add_option("--preshape", o->preshape, "Hand preshape during the approach (default: the plan's, else the hand's first)");
   addFrameOptions(*sub, o->frames);
