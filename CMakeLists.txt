@@ -43,6 +43,10 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(Qhull REQUIRED)
 find_package(nanoflann REQUIRED)
 find_package(CLI11 REQUIRED)
+# GLPK solves the lift criterion's grasp force LP (planner/grasp/grasp_force_lp.h). 4.61 is the
+# first release with a per-thread environment (the bimanual planner scores on two threads).
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+find_package(GLPK 4.61 REQUIRED)
 
 add_subdirectory(planner)
 add_subdirectory(sim)

@@ -17,6 +17,8 @@ add_library(graspsim_planner SHARED
   grasp/hand_closing.cpp
   grasp/contact_patch.cpp
   grasp/grasp_evaluation.cpp
+  grasp/grasp_force_lp.cpp
+  grasp/lift_criterion.cpp
   grasp/bimanual_evaluation.cpp
   grasp/approach.cpp
   motion/motion_validator.cpp
@@ -43,7 +45,7 @@ find_package(Threads REQUIRED)
 target_link_libraries(graspsim_planner
   PUBLIC Eigen3::Eigen
   PRIVATE Threads::Threads PkgConfig::BULLET64 urdfdom::urdfdom_model assimp::assimp yaml-cpp Qhull::qhull_r nanoflann::nanoflann
-          nlohmann_json::nlohmann_json)
+          nlohmann_json::nlohmann_json GLPK::glpk)
 # core/yaml_reader.h (yaml-cpp) is used only inside the library: not installed.
 
 install(TARGETS graspsim_planner EXPORT graspsimTargets

@@ -22,6 +22,8 @@ graspsim_add_gtest(unit_tests unit
   unit/grasp_test.cpp
   unit/grasp_rrt_test.cpp
   unit/wrench_space_test.cpp
+  unit/grasp_force_lp_test.cpp
+  unit/lift_criterion_test.cpp
   unit/baselines_test.cpp
 )
 # The bimanual planner (label bimanual). It needs only the planner library, so that

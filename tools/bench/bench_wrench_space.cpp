@@ -5,7 +5,8 @@
 // 5,000-triangle mesh with the default N (reported). The *Qhull cases time the reference path for
 // comparison. Every case cycles through a fixed corpus of grasps (fixed seed), so a time per
 // iteration is a mean over different grasps; run with --benchmark_repetitions=N for medians.
-// Smoke run: --benchmark_min_time=0.001.
+// Smoke run: --benchmark_min_time=0.001. BM_LiftMargin*: the lift criterion's grasp force LP
+// (grasp_force_lp.h), target <= 1 ms per grasp.
 
 #include <benchmark/benchmark.h>
 
@@ -15,6 +16,8 @@
 #include <vector>
 
 #include "geometry/mesh.h"
+#include "grasp/grasp_force_lp.h"
+#include "grasp/lift_criterion.h"
 #include "grasp/object_wrench_space.h"
 #include "grasp/wrench_space.h"
 
@@ -101,6 +104,61 @@ void BM_EpsilonTenContactsQhull(benchmark::State& state) {
   runCorpus(state, grasps, HullMethod::kQhull);
 }
 BENCHMARK(BM_EpsilonTenContactsQhull)->Unit(benchmark::kMillisecond);
+
+// The lift criterion's LP per grasp (target <= 1 ms): the force-closure corpus on a hand like
+// ARMAR-III's, five fingers of two joints (1.0 and 0.6 N m): contact c on finger c mod 5, on its
+// distal link (both joints carry it) for the first five contacts, on its proximal link (J0
+// only) for the next five; against the 7-wrench lift set of a 0.3 kg object. The Jacobian
+// columns point into the object (pressing is closing) with a fixed random tangential part, lever
+// arms 4-9 cm. Includes building the GLPK problem.
+std::vector<GraspForceProblem> liftCorpus(int contacts) {
+  std::mt19937_64 rng(4000 + contacts);
+  std::vector<GraspForceProblem> out;
+  for (const auto& grasp : corpus(contacts, Kind::kForceClosure)) {
+    GraspForceProblem pr;
+    pr.pyramid = {0.4, 8};
+    for (int f = 0; f < 5; ++f) {
+      pr.joints.push_back({"j0", 1.0, 1.0});
+      pr.joints.push_back({"j1", 1.0, 0.6});
+    }
+    for (std::size_t c = 0; c < grasp.size(); ++c) {
+      const int f = static_cast<int>(c % 5);
+      ForceContact fc;
+      fc.contact = grasp[c];
+      fc.jacobian = {{2 * f, -0.09 * grasp[c].n + 0.03 * randomUnit(rng)}};
+      if (c < 5) fc.jacobian.emplace_back(2 * f + 1, -0.04 * grasp[c].n + 0.02 * randomUnit(rng));
+      pr.contacts.push_back(fc);
+    }
+    out.push_back(pr);
+  }
+  return out;
+}
+
+void runLift(benchmark::State& state, const std::vector<GraspForceProblem>& problems) {
+  static const std::vector<Wrench> wrenches = liftWrenchSet(0.3, Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitX(), {});
+  std::size_t i = 0, held = 0, n = 0;
+  for (auto _ : state) {
+    const GraspForceResult r = solveGraspForces(problems[i], wrenches);
+    benchmark::DoNotOptimize(r.margin);
+    held += r.margin >= 1.0;
+    ++n;
+    i = (i + 1) % problems.size();
+  }
+  state.counters["held_fraction"] = n ? static_cast<double>(held) / n : 0.0;
+  state.counters["wrenches"] = static_cast<double>(wrenches.size());
+}
+
+void BM_LiftMarginFiveContacts(benchmark::State& state) {
+  static const auto problems = liftCorpus(5);
+  runLift(state, problems);
+}
+BENCHMARK(BM_LiftMarginFiveContacts)->Unit(benchmark::kMicrosecond);
+
+void BM_LiftMarginTenContacts(benchmark::State& state) {
+  static const auto problems = liftCorpus(10);
+  runLift(state, problems);
+}
+BENCHMARK(BM_LiftMarginTenContacts)->Unit(benchmark::kMicrosecond);
 
 // Torus, 50 x 50 quads = 5,000 triangles, major radius 5 cm, minor 1.5 cm.
 TriangleMesh torus5000() {

@@ -1,0 +1,21 @@
+# FindGLPK: the GNU Linear Programming Kit (Debian: libglpk-dev), which ships neither a
+# pkg-config file nor a CMake package on Debian 12, so it is found by its header and library.
+# Gives the imported target GLPK::glpk and GLPK_VERSION (from glpk.h). Hints: GLPK_ROOT or
+# the cache variables GLPK_INCLUDE_DIR / GLPK_LIBRARY.
+find_path(GLPK_INCLUDE_DIR NAMES glpk.h PATH_SUFFIXES glpk)
+find_library(GLPK_LIBRARY NAMES glpk)
+if(GLPK_INCLUDE_DIR AND EXISTS "${GLPK_INCLUDE_DIR}/glpk.h")
+  file(STRINGS "${GLPK_INCLUDE_DIR}/glpk.h" _glpk_major REGEX "^#define[ \t]+GLP_MAJOR_VERSION[ \t]+[0-9]+")
+  file(STRINGS "${GLPK_INCLUDE_DIR}/glpk.h" _glpk_minor REGEX "^#define[ \t]+GLP_MINOR_VERSION[ \t]+[0-9]+")
+  string(REGEX REPLACE ".*[ \t]([0-9]+)$" "\\1" _glpk_major "${_glpk_major}")
+  string(REGEX REPLACE ".*[ \t]([0-9]+)$" "\\1" _glpk_minor "${_glpk_minor}")
+  set(GLPK_VERSION "${_glpk_major}.${_glpk_minor}")
+endif()
+include(FindPackageHandleStandardArgs)
+find_package_handle_standard_args(GLPK REQUIRED_VARS GLPK_LIBRARY GLPK_INCLUDE_DIR VERSION_VAR GLPK_VERSION)
+if(GLPK_FOUND AND NOT TARGET GLPK::glpk)
+  add_library(GLPK::glpk UNKNOWN IMPORTED)
+  set_target_properties(GLPK::glpk PROPERTIES IMPORTED_LOCATION "${GLPK_LIBRARY}"
+                                              INTERFACE_INCLUDE_DIRECTORIES "${GLPK_INCLUDE_DIR}")
+endif()
+mark_as_advanced(GLPK_INCLUDE_DIR GLPK_LIBRARY)

@@ -1,0 +1,210 @@
+// The lift criterion (grasp/lift_criterion.h): its wrench set, the finger Jacobians it builds
+// from the robot, the grip it reads from the hand description, and a pinch with a known answer.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+
+#include "collision/collision_world.h"
+#include "dynamics/lift_test.h"
+#include "dynamics/simulation.h"
+#include "geometry/mesh.h"
+#include "grasp/grasp_evaluation.h"
+#include "grasp/hand_closing.h"
+#include "grasp/lift_criterion.h"
+#include "robot/kinematics.h"
+#include "scene/scene.h"
+#include "test_util.h"
+
+namespace graspsim {
+namespace {
+
+using test::errorOf;
+using test::sourcePath;
+
+// The criterion plans with the lift test's acceleration and the simulator's gravity; the
+// planner cannot include the simulator, so the defaults are kept equal here.
+TEST(LiftCriterion, DefaultsAreTheLiftTestsProfile) {
+  EXPECT_EQ(LiftCriterionOptions{}.lift_acceleration, LiftTestOptions{}.lift_acceleration);
+  EXPECT_EQ(LiftCriterionOptions{}.gravity, SimOptions{}.gravity);
+}
+
+TEST(LiftCriterion, WrenchSetIsTheLiftedWeightAndItsTilts) {
+  LiftCriterionOptions o;
+  const Eigen::Vector3d up = Eigen::Vector3d(0.2, -0.3, 0.9).normalized();
+  const double mass = 0.3;
+  const auto set = liftWrenchSet(mass, up, Eigen::Vector3d::UnitX(), o);
+  ASSERT_EQ(set.size(), 7u);
+  const double M = mass * (9.81 + 0.5) * 1.5;
+  EXPECT_LT((set[0].head<3>() + M * up).norm(), 1e-12);
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  for (std::size_t k = 0; k < set.size(); ++k) {
+    EXPECT_TRUE(set[k].tail<3>().isZero(0.0)) << k;  // loads through the centre of mass
+    EXPECT_NEAR(set[k].head<3>().norm(), M, 1e-12) << k;
+    if (k == 0) continue;
+    const Eigen::Vector3d f = set[k].head<3>() / M;
+    EXPECT_NEAR(std::acos(std::clamp(-f.dot(up), -1.0, 1.0)) * 180 / M_PI, 30.0, 1e-9) << k;
+    sum += f + up * std::cos(M_PI / 6);  // horizontal parts
+    if (k > 1) {
+      // Neighbouring azimuths 60 deg apart: their horizontal parts (length sin 30) at 60 deg.
+      const Eigen::Vector3d a = set[k - 1].head<3>() / M + up * std::cos(M_PI / 6), b = f + up * std::cos(M_PI / 6);
+      EXPECT_NEAR(a.dot(b), 0.25 * 0.5, 1e-12) << k;
+    }
+  }
+  EXPECT_LT(sum.norm(), 1e-12);  // evenly spread around the vertical
+  o.tilt_directions = 0;
+  EXPECT_EQ(liftWrenchSet(mass, up, Eigen::Vector3d::UnitX(), o).size(), 1u);
+  o.safety_factor = 0.5;
+  EXPECT_NE(errorOf([&] { liftWrenchSet(mass, up, Eigen::Vector3d::UnitX(), o); }).find("lift criterion: safety_factor"), std::string::npos);
+  EXPECT_NE(errorOf([&] { liftWrenchSet(0.0, up, Eigen::Vector3d::UnitX(), {}); }).find("mass"), std::string::npos);
+}
+
+/// The Panda-like gripper open at its start with a 40 x 30 x 30 mm box centred on its GCP, 40 mm
+/// across the jaws (the scene's mug mass and friction).
+std::shared_ptr<Scene> boxBetweenThePads() {
+  auto scene = std::make_shared<Scene>(*loadScene(sourcePath("scenes/panda_table_mug.yaml")));
+  const HandSpec& hand = scene->robot->hands.front();
+  Eigen::VectorXd q = scene->q_start;
+  applyPreshape(hand, 0, q);
+  scene->q_start = q;
+  RobotState s;
+  s.q = q;
+  updateKinematics(scene->robot->model, scene->X_WR, s);
+  const Eigen::Isometry3d X_WH = framePose(scene->robot->model, s, hand.base_link);
+  scene->object.mesh = std::make_shared<TriangleMesh>(Shape::box({0.03, 0.04, 0.03}).toMesh());
+  scene->object.sim_mesh = scene->object.mesh;
+  scene->object.com_O = Eigen::Vector3d::Zero();
+  scene->object.X_WO = X_WH;  // box axes = hand axes: its 40 mm side along the jaw axis (hand y)
+  scene->object.X_WO.translation() = framePose(scene->robot->model, s, hand.gcp_frame).translation();
+  scene->environment.clear();
+  return scene;
+}
+
+// Two pads of 20 N (the hand description's grip) pinch a 0.25 kg box at mu = 0.6 x 0.8: the
+// vertical wrench is held by friction alone, so its margin is 2 mu F / W, W = m (g + a) 1.5,
+// up to the 8-sided pyramid's azimuth (an inscribed pyramid carries between cos(pi/8) and 1
+// of mu along a given tangent). The grip is what the hand description says: doubling it doubles
+// every margin, exactly (the LP is homogeneous).
+TEST(LiftCriterion, PadPinchMarginFollowsTheGrip) {
+  auto scene = boxBetweenThePads();
+  const HandSpec& hand = scene->robot->hands.front();
+  CollisionWorld world(scene);
+  const HandClosingResult r = closeHand(world, hand, scene->q_start);
+  ASSERT_EQ(r.contacts.size(), 2u * hand.patch_points);
+  const Eigen::Vector3d jaw = scene->object.X_WO.linear().col(1);
+  ASSERT_LT(std::abs(jaw.z()), 1e-6) << "the jaw axis is horizontal, so the weight is tangential to both pads";
+
+  ASSERT_TRUE(hand.fingers[0].joints[0].grip_effort);
+  const double F = *hand.fingers[0].joints[0].grip_effort;
+  EXPECT_EQ(F, 20.0);
+  const LiftCriterion crit(*scene);
+  const LiftScore s = crit.score(hand, r.q, r.contacts);
+  const double mu = 0.6 * 0.8, W = 0.25 * (9.81 + 0.5) * 1.5;
+  EXPECT_EQ(s.joints, 2);
+  EXPECT_EQ(s.palm_contacts, 0);
+  ASSERT_EQ(s.margins.size(), 7u);
+  EXPECT_LE(s.margins[0], 2 * mu * F / W * (1 + 1e-6));
+  EXPECT_GE(s.margins[0], 2 * mu * F / W * std::cos(M_PI / 8) * (1 - 1e-6));
+  EXPECT_LE(s.margin, s.margins[0]);
+  EXPECT_TRUE(s.accepted);  // ~5x the weight: 20 N is far more than the box needs
+
+  auto robot = std::make_shared<Robot>(*scene->robot);
+  for (auto& f : robot->hands.front().fingers) f.joints[0].grip_effort = 2 * F;
+  scene->robot = robot;
+  const LiftCriterion doubled(*scene);
+  const LiftScore s2 = doubled.score(robot->hands.front(), r.q, r.contacts);
+  for (std::size_t k = 0; k < s.margins.size(); ++k) EXPECT_NEAR(s2.margins[k], 2 * s.margins[k], 1e-6 * s2.margins[k]) << k;
+}
+
+/// A cylinder (r 25 mm) in the open left ARMAR-III hand at the start configuration.
+std::shared_ptr<Scene> cylinderInHand() {
+  auto scene = std::make_shared<Scene>(*loadScene(sourcePath("scenes/reference_can.yaml")));
+  const HandSpec& hand = scene->robot->requireHand("left", "t");
+  RobotState s;
+  s.q = scene->q_start;
+  updateKinematics(scene->robot->model, scene->X_WR, s);
+  const Eigen::Isometry3d X_WH = framePose(scene->robot->model, s, hand.base_link);
+  const Eigen::Isometry3d X_WG = framePose(scene->robot->model, s, hand.gcp_frame);
+  Eigen::Isometry3d X_WO = Eigen::Isometry3d::Identity();
+  Eigen::Matrix3d R;
+  R.col(2) = X_WH.linear().col(1);
+  R.col(0) = X_WH.linear().col(0);
+  R.col(1) = R.col(2).cross(R.col(0));
+  X_WO.linear() = R;
+  X_WO.translation() = X_WG.translation() + X_WH.linear().col(2) * 0.02;
+  scene->object.mesh = std::make_shared<TriangleMesh>(Shape::cylinder(0.025, 0.2).toMesh(48));
+  scene->object.sim_mesh = scene->object.mesh;
+  scene->object.com_O = Eigen::Vector3d::Zero();
+  scene->object.X_WO = X_WO;
+  scene->environment.clear();
+  return scene;
+}
+
+// The torque map: each contact's Jacobian column for joint j is how fast the contact point,
+// fixed to its link, moves per unit joint velocity (a central difference of the forward
+// kinematics, error ~ (1e-6 rad)^2 x 0.1 m), and only the joints of the finger that carries the
+// link appear (a distal link: J0 and J1; a proximal link: J0). The grip is the hand's.
+TEST(LiftCriterion, FingerJacobiansMatchFiniteDifferences) {
+  const auto scene = cylinderInHand();
+  const RobotModel& m = scene->robot->model;
+  const HandSpec& hand = scene->robot->requireHand("left", "t");
+  CollisionWorld world(scene);
+  const HandClosingResult r = closeHand(world, hand, scene->q_start);
+  ASSERT_GE(r.contacts.size(), 5u);
+  const LiftCriterion crit(*scene);
+  const GraspForceProblem pr = crit.problem({LiftHand{&hand, r.q, r.contacts}});
+  ASSERT_EQ(pr.contacts.size(), r.contacts.size());
+  const Eigen::Isometry3d X_OW = scene->object.X_WO.inverse();
+  RobotState st;
+  st.q = r.q;
+  updateKinematics(m, scene->X_WR, st);
+  for (std::size_t c = 0; c < r.contacts.size(); ++c) {
+    const int link = r.contacts[c].link;
+    const Eigen::Vector3d p_L = st.X_WL[link].inverse() * r.contacts[c].p_W;
+    int expected_joints = 0;
+    for (const auto& f : hand.fingers)
+      for (const auto& fj : f.joints) expected_joints += m.isAncestorJoint(fj.joint, link) ? 1 : 0;
+    EXPECT_EQ(static_cast<int>(pr.contacts[c].jacobian.size()), expected_joints) << m.links[link].name;
+    EXPECT_GE(expected_joints, 1);
+    for (const auto& [j, col_O] : pr.contacts[c].jacobian) {
+      const int ji = m.findJoint(pr.joints[j].name);
+      ASSERT_GE(ji, 0);
+      EXPECT_TRUE(m.isAncestorJoint(ji, link));
+      const double h = 1e-6;
+      RobotState a = st, b = st;
+      a.q[m.joints[ji].q_index] += h;
+      b.q[m.joints[ji].q_index] -= h;
+      updateKinematics(m, scene->X_WR, a);
+      updateKinematics(m, scene->X_WR, b);
+      const Eigen::Vector3d fd_W = (a.X_WL[link] * p_L - b.X_WL[link] * p_L) / (2 * h);
+      EXPECT_LT((X_OW.linear() * fd_W - col_O).norm(), 1e-7) << m.links[link].name << " / " << pr.joints[j].name;
+      // Closing (+) moves the finger into the object where it touches: pressing is closing.
+      EXPECT_GT(pr.joints[j].direction * col_O.dot(-pr.contacts[c].contact.n.normalized()), -1e-3 * col_O.norm());
+    }
+  }
+  for (const auto& j : pr.joints) {
+    const bool proximal = j.name.find("_J0") != std::string::npos;
+    EXPECT_EQ(j.max_effort, proximal ? 1.0 : 0.6) << j.name;
+  }
+  // A full wrap of a 0.35 kg can with ten contacts: it holds the lift set.
+  const LiftScore s = crit.score(hand, r.q, r.contacts);
+  EXPECT_GT(s.margin, 1.0);
+}
+
+TEST(LiftCriterion, NeedsMassAndGrip) {
+  auto scene = std::make_shared<Scene>(*loadScene(sourcePath("scenes/reference_can.yaml")));
+  EXPECT_NO_THROW(LiftCriterion{*scene});
+  Scene massless = *scene;
+  massless.object.mass = 0.0;
+  EXPECT_NE(errorOf([&] { LiftCriterion{massless}; }).find("reference_can.yaml: object.mass"), std::string::npos);
+  auto robot = std::make_shared<Robot>(*scene->robot);
+  for (auto& h : robot->hands) h.fingers[1].joints[1].grip_effort.reset();
+  scene->robot = robot;
+  const std::string e = errorOf([&] { LiftCriterion{*scene}; });
+  EXPECT_NE(e.find("armar3.hands.yaml: hands."), std::string::npos) << e;
+  EXPECT_NE(e.find("_J1 has no grip_effort"), std::string::npos) << e;
+}
+
+}  // namespace
+}  // namespace graspsim
