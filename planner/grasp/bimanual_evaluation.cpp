@@ -14,6 +14,8 @@ GraspEvaluationOptions unionOptions(const BiGraspEvaluationOptions& o) {
   e.min_quality = o.min_quality;
   e.cone_sides = o.cone_sides;
   e.ows_samples = o.ows_samples;
+  e.criterion = o.criterion;
+  e.lift = o.lift;
   return e;
 }
 
@@ -26,6 +28,7 @@ const char* toString(BiGraspVerdict v) {
     case BiGraspVerdict::kHandNotForceClosure: return "hand_not_force_closure";
     case BiGraspVerdict::kNotForceClosure: return "not_force_closure";
     case BiGraspVerdict::kLowQuality: return "low_quality";
+    case BiGraspVerdict::kLowLiftMargin: return "low_lift_margin";
   }
   return "?";
 }
@@ -37,7 +40,15 @@ HandGrasp BiGraspEvaluator::scoreHand(const std::vector<GraspContactPoint>& cont
   HandGrasp h;
   h.contacts = contacts;
   h.single.contacts = static_cast<int>(contacts.size());
-  if (options_.single_hand_force_closure) h.single = union_.score(contacts);
+  if (options_.single_hand_force_closure) h.single = union_.forceClosureScore(contacts);
+  return h;
+}
+
+HandGrasp BiGraspEvaluator::scoreHand(const HandSpec& hand, const Eigen::VectorXd& q_full,
+                                      const std::vector<GraspContactPoint>& contacts) const {
+  HandGrasp h = scoreHand(contacts);
+  h.hand = &hand;
+  h.q = q_full;
   return h;
 }
 
@@ -47,6 +58,14 @@ BiGraspScore BiGraspEvaluator::evaluate(const HandGrasp& a, const HandGrasp& b) 
   if (static_cast<int>(a.contacts.size()) < n || static_cast<int>(b.contacts.size()) < n) return s;
   if (options_.single_hand_force_closure && !(a.single.force_closure && b.single.force_closure)) {
     s.verdict = BiGraspVerdict::kHandNotForceClosure;
+    return s;
+  }
+  if (union_.liftCriterion()) {
+    if (!a.hand || !b.hand) throw Error("bimanual evaluation", "criterion lift: a hand grasp without its hand and configuration");
+    s.combined = union_.score({LiftHand{a.hand, a.q, a.contacts}, LiftHand{b.hand, b.q, b.contacts}});
+    s.verdict = !s.combined.candidate ? BiGraspVerdict::kLowLiftMargin
+                : !s.combined.accepted ? BiGraspVerdict::kLowQuality
+                                       : BiGraspVerdict::kAccepted;
     return s;
   }
   std::vector<GraspContactPoint> both = a.contacts;

@@ -20,10 +20,14 @@ struct BiGraspEvaluationOptions {
   double min_quality = 0.0;                ///< ϱ_min of the union; 0 = any force-closure pair
   int cone_sides = 8;                      ///< friction pyramid edges m
   int ows_samples = kDefaultOwsSamples;
+  /// kLift: the union is accepted by its lift margin (both hands' fingers, each within its grip)
+  /// instead of force closure; see grasp_evaluation.h.
+  GraspCriterion criterion = GraspCriterion::kForceClosure;
+  LiftCriterionOptions lift{};
 };
 
 /// Why a pair was rejected, or kAccepted.
-enum class BiGraspVerdict { kAccepted, kTooFewContacts, kHandNotForceClosure, kNotForceClosure, kLowQuality };
+enum class BiGraspVerdict { kAccepted, kTooFewContacts, kHandNotForceClosure, kNotForceClosure, kLowQuality, kLowLiftMargin };
 const char* toString(BiGraspVerdict v);
 
 struct BiGraspScore {
@@ -35,6 +39,8 @@ struct BiGraspScore {
 /// One hand's side of a pair: its contacts and, once computed, its own wrench-space score.
 struct HandGrasp {
   std::vector<GraspContactPoint> contacts;
+  const HandSpec* hand = nullptr;  ///< the hand and its closed configuration: the lift criterion's Jacobians
+  Eigen::VectorXd q;
   GraspScore single;  ///< filled by BiGraspEvaluator::scoreHand when single-hand force closure is asked for
 };
 
@@ -45,8 +51,10 @@ class BiGraspEvaluator {
   /// A hand's contacts, with its own wrench-space score if the single-hand test is on (computed
   /// once per hand, not once per pair).
   HandGrasp scoreHand(const std::vector<GraspContactPoint>& contacts) const;
+  /// The same with the hand closed at q_full (the lift criterion needs it).
+  HandGrasp scoreHand(const HandSpec& hand, const Eigen::VectorXd& q_full, const std::vector<GraspContactPoint>& contacts) const;
   /// The wrench-space score of one contact set (a hand alone, or any union).
-  GraspScore score(const std::vector<GraspContactPoint>& contacts) const { return union_.score(contacts); }
+  GraspScore score(const std::vector<GraspContactPoint>& contacts) const { return union_.forceClosureScore(contacts); }
   /// Alg. 5 on two hands scored by scoreHand.
   BiGraspScore evaluate(const HandGrasp& a, const HandGrasp& b) const;
   double epsilonOws() const { return union_.epsilonOws(); }

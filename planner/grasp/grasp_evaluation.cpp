@@ -4,6 +4,14 @@
 
 namespace graspsim {
 
+const char* toString(GraspCriterion c) { return c == GraspCriterion::kLift ? "lift" : "force-closure"; }
+
+GraspCriterion parseGraspCriterion(const std::string& text, const std::string& where) {
+  if (text == "force-closure") return GraspCriterion::kForceClosure;
+  if (text == "lift") return GraspCriterion::kLift;
+  throw Error(where, "expected force-closure or lift, got '" + text + "'");
+}
+
 OwsCache& sharedOwsCache() {
   static OwsCache cache;
   return cache;
@@ -21,6 +29,7 @@ GraspEvaluator::GraspEvaluator(const Scene& scene, const GraspEvaluationOptions&
   ows.pyramid = pyramid_;
   ows.samples = options.ows_samples;
   epsilon_ows_ = cache.get(mesh, frame_, ows).epsilon;
+  if (options.criterion == GraspCriterion::kLift) lift_.emplace(scene, options.lift);
 }
 
 std::vector<Contact> GraspEvaluator::toObjectFrame(const std::vector<GraspContactPoint>& contacts) const {
@@ -36,6 +45,23 @@ std::vector<Contact> GraspEvaluator::toObjectFrame(const std::vector<GraspContac
 }
 
 GraspScore GraspEvaluator::score(const std::vector<GraspContactPoint>& contacts) const {
+  if (lift_) throw Error("grasp evaluation", "criterion lift: scoring needs the hands' closed configurations");
+  return forceClosureScore(contacts);
+}
+
+GraspScore GraspEvaluator::score(const std::vector<LiftHand>& hands) const {
+  std::vector<GraspContactPoint> all;
+  for (const auto& h : hands) all.insert(all.end(), h.contacts.begin(), h.contacts.end());
+  GraspScore s = forceClosureScore(all);
+  if (!lift_ || s.contacts < options_.min_contacts) return s;
+  const LiftScore l = lift_->score(hands);
+  s.lift_margin = l.margin;
+  s.candidate = l.accepted;
+  s.accepted = l.accepted && s.quality >= options_.min_quality;
+  return s;
+}
+
+GraspScore GraspEvaluator::forceClosureScore(const std::vector<GraspContactPoint>& contacts) const {
   GraspScore s;
   s.contacts = static_cast<int>(contacts.size());
   if (s.contacts < options_.min_contacts) return s;
@@ -44,6 +70,7 @@ GraspScore GraspEvaluator::score(const std::vector<GraspContactPoint>& contacts)
   s.epsilon = gws.force_closure ? gws.epsilon : 0.0;
   s.quality = graspQuality(s.epsilon, epsilon_ows_);
   s.accepted = s.force_closure && s.quality >= options_.min_quality;
+  s.candidate = s.force_closure;
   return s;
 }
 

@@ -29,8 +29,10 @@ json graspJson(const PlanGrasp& g) {
   json contacts = json::array();
   for (const auto& c : g.contacts)
     contacts.push_back({{"p", vec(c.p)}, {"n", vec(c.n)}, {"link", c.link}});
-  return {{"hand", g.hand}, {"preshape", g.preshape}, {"hand_joint_values", g.hand_joint_values}, {"contacts", contacts},
-          {"epsilon", g.epsilon}, {"quality", g.quality}, {"force_closure", g.force_closure}};
+  json out = {{"hand", g.hand}, {"preshape", g.preshape}, {"hand_joint_values", g.hand_joint_values}, {"contacts", contacts},
+              {"epsilon", g.epsilon}, {"quality", g.quality}, {"force_closure", g.force_closure}};
+  if (g.lift_margin) out["lift_margin"] = *g.lift_margin;
+  return out;
 }
 
 json armJson(const PlanArm& a) {
@@ -108,6 +110,7 @@ PlanGrasp readGrasp(const Reader& r) {
   g.epsilon = r.child("epsilon").number();
   g.quality = r.child("quality").number();
   g.force_closure = r.child("force_closure").boolean();
+  if (r.has("lift_margin")) g.lift_margin = r.child("lift_margin").number();
   return g;
 }
 

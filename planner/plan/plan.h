@@ -15,6 +15,7 @@
 
 #include <Eigen/Core>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -34,6 +35,9 @@ struct PlanGrasp {
   double epsilon = 0.0;  ///< grasp wrench space ε
   double quality = 0.0;  ///< ϱ = ε / ε′
   bool force_closure = false;
+  /// The lift criterion's margin (grasp/lift_criterion.h) when the planner scored by it
+  /// (`--criterion lift`); absent from the file otherwise.
+  std::optional<double> lift_margin;
 };
 
 struct PlanArm {

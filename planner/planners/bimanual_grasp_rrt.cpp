@@ -102,7 +102,8 @@ class PairFinder {
   std::optional<std::array<std::size_t, 2>> add(int side, GraspingTrajectory t) {
     const auto t_start = Clock::now();
     StoredTrajectory s{std::move(t), {}};
-    s.grasp = evaluator_.scoreHand(s.trajectory.closing.contacts);
+    s.grasp = evaluator_.scoreHand(sides_[static_cast<std::size_t>(side)]->hand(), s.trajectory.closing.q,
+                                   s.trajectory.closing.contacts);
     stored_[side].push_back(std::move(s));
     std::optional<std::array<std::size_t, 2>> found;
     const int other = 1 - side;
@@ -259,6 +260,7 @@ Plan planBimanualGraspRrt(std::shared_ptr<const Scene> scene, const BimanualGras
     so.evaluation.cone_sides = evaluation.cone_sides;
     so.evaluation.ows_samples = evaluation.ows_samples;
     so.evaluation.min_quality = 0.0;  // a hand alone need only be force closure, if anything
+    so.evaluation.criterion = GraspCriterion::kForceClosure;  // the pair is judged by its union
     so.accept_by_contacts = !evaluation.single_hand_force_closure;
     so.check_solution_path = false;  // PairFinder checks the few trajectories that pair up
     sides[static_cast<std::size_t>(k)] = std::make_unique<GraspRrt>(scene, so, seeder());
@@ -337,6 +339,11 @@ Plan planBimanualGraspRrt(std::shared_ptr<const Scene> scene, const BimanualGras
                   {"sphere_radius", so.sphere_radius}, {"approach_max_translation", so.approach.max_translation},
                   {"approach_max_rotation", so.approach.max_rotation}, {"closing_step", so.closing.step},
                   {"epsilon_ows", finder.evaluator().epsilonOws()}};
+  if (evaluation.criterion == GraspCriterion::kLift) {
+    const LiftCriterionOptions& l = evaluation.lift;
+    plan.options.insert({{"criterion_lift", 1.0}, {"lift_min_margin", l.min_margin}, {"lift_safety_factor", l.safety_factor},
+                         {"lift_friction_margin", l.friction_margin}, {"lift_tilt_deg", l.tilt_deg}});
+  }
   const RobotModel& m = scene->robot->model;
   plan.status = pair ? "success" : "timeout";
   plan.grasp.hand = "both";
@@ -367,7 +374,8 @@ Plan planBimanualGraspRrt(std::shared_ptr<const Scene> scene, const BimanualGras
     plan.grasp.epsilon = c.epsilon;
     plan.grasp.quality = c.quality;
     plan.grasp.force_closure = c.force_closure;
-    plan.stats.quality_over_time.emplace_back(total_time, c.quality);
+    plan.grasp.lift_margin = c.lift_margin;
+    plan.stats.quality_over_time.emplace_back(total_time, c.lift_margin ? *c.lift_margin : c.quality);
   }
   finder.addStats(plan.stats);
   plan.stats.total_time_s = total_time;

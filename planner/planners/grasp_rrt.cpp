@@ -147,22 +147,27 @@ struct GraspRrt::Impl {
       if (best_.node < 0) best_ = g;
       return true;
     }
-    g.score = evaluator_.score(g.closing.contacts);
-    if (!g.score.force_closure) return false;
+    g.score = evaluator_.score(hand_, g.closing.q, g.closing.contacts);
+    if (!g.score.candidate) return false;
     if (g.score.accepted && o_.check_solution_path && !pathPassesSolutionCheck(node)) g.score.accepted = false;
-    stats_.extra["force_closure_grasps"] += 1;
+    stats_.extra[lift() ? "lift_candidate_grasps" : "force_closure_grasps"] += 1;
     if (g.score.accepted) {
       stats_.extra["accepted_grasps"] += 1;
       last_accepted_ = g;
     }
     const bool better = best_.node < 0 || (g.score.accepted && !best_.score.accepted) ||
-                        (g.score.accepted == best_.score.accepted && g.score.quality > best_.score.quality);
+                        (g.score.accepted == best_.score.accepted && rank(g.score) > rank(best_.score));
     if (better) {
       best_ = g;
-      stats_.quality_over_time.emplace_back(g.found_at_s, g.score.quality);
+      stats_.quality_over_time.emplace_back(g.found_at_s, rank(g.score));
     }
     return g.score.accepted;
   }
+
+  bool lift() const { return o_.evaluation.criterion == GraspCriterion::kLift; }
+  /// What "better" means: ϱ (the paper), or the lift margin under the lift criterion (there ϱ is
+  /// 0 for every grasp that holds without force closure). quality_over_time records the same.
+  double rank(const GraspScore& s) const { return lift() ? s.lift_margin.value_or(0.0) : s.quality; }
 
   /// The tree path to `node`, edge by edge at the solution resolution.
   bool pathPassesSolutionCheck(int node) {
@@ -219,6 +224,11 @@ struct GraspRrt::Impl {
                     {"sphere_faces", sphere_.faceCount()}, {"approach_max_translation", o_.approach.max_translation},
                     {"approach_max_rotation", o_.approach.max_rotation}, {"closing_step", o_.closing.step},
                     {"epsilon_ows", evaluator_.epsilonOws()}};
+    if (lift()) {
+      const LiftCriterionOptions& l = o_.evaluation.lift;
+      plan.options.insert({{"criterion_lift", 1.0}, {"lift_min_margin", l.min_margin}, {"lift_safety_factor", l.safety_factor},
+                           {"lift_friction_margin", l.friction_margin}, {"lift_tilt_deg", l.tilt_deg}});
+    }
     PlanArm arm;
     arm.hand = hand_.name;
     arm.group = group_.name;
@@ -256,6 +266,7 @@ struct GraspRrt::Impl {
     g.epsilon = score.epsilon;
     g.quality = score.quality;
     g.force_closure = score.force_closure;
+    g.lift_margin = score.lift_margin;
     return g;
   }
 

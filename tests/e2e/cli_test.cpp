@@ -200,6 +200,34 @@ TEST(Cli, PandaLikeArmPlansValidatesAndRenders) {
   EXPECT_EQ(r.code, 0) << r.err;
 }
 
+/// --criterion lift: the plan records the lift margin (>= 1, the acceptance threshold) and the
+/// criterion's options; the paper's default writes neither.
+TEST(Cli, PlanWithTheLiftCriterion) {
+  const auto dir = scratch();
+  const std::string scene = q(src("scenes/compare_free.yaml"));
+  const CliRun p = graspsim("plan " + scene + " --seed 3 --iterations 3000 --timeout 0 --criterion lift --out " +
+                            q((dir / "lift.json").string()));
+  ASSERT_EQ(p.code, 0) << p.err;
+  const auto j = nlohmann::json::parse(slurp(dir / "lift.json"));
+  ASSERT_TRUE(j["grasp"].contains("lift_margin"));
+  EXPECT_GE(j["grasp"]["lift_margin"].get<double>(), 1.0);
+  EXPECT_EQ(j["options"]["criterion_lift"].get<double>(), 1.0);
+  const CliRun f = graspsim("plan " + scene + " --seed 3 --iterations 3000 --timeout 0 --out " + q((dir / "fc.json").string()));
+  ASSERT_EQ(f.code, 0) << f.err;
+  const auto k = nlohmann::json::parse(slurp(dir / "fc.json"));
+  EXPECT_FALSE(k["grasp"].contains("lift_margin"));
+  EXPECT_FALSE(k["options"].contains("criterion_lift"));
+  for (const std::string& bad : {std::string("plan ") + scene + " --criterion slip --iterations 5",
+                                 std::string("plan ") + scene + " --criterion lift --planner rrt --iterations 5",
+                                 std::string("simulate ") + scene + " " + q(src("tests/physics/data/compare_free.plan.json")) +
+                                     " --grip-effort 0"}) {
+    const CliRun r = graspsim(bad);
+    EXPECT_EQ(r.code, 2) << bad << "\n" << r.err;
+    EXPECT_EQ(r.errLines(), 1) << bad << "\n" << r.err;
+    EXPECT_TRUE(r.err.find("--criterion") != std::string::npos || r.err.find("--grip-effort") != std::string::npos) << r.err;
+  }
+}
+
 TEST(Cli, BadInputGivesOneLineAndExitCode2) {
   const auto dir = scratch();
   const std::string scene = q(src("scenes/kitchen_drawer_cup.yaml"));

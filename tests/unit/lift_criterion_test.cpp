@@ -192,6 +192,48 @@ TEST(LiftCriterion, FingerJacobiansMatchFiniteDifferences) {
   EXPECT_GT(s.margin, 1.0);
 }
 
+// The criterion in the evaluator: kForceClosure scores the same with or without the hand's
+// configuration (the paper's behaviour, unchanged); kLift adds the margin and accepts by it.
+// The same pad pinch is force closure at any mass, but a 25 kg box is 100x the one that held
+// with a margin of ~5: the lift criterion rejects it, force closure does not.
+TEST(LiftCriterion, EvaluatorAcceptsByTheMarginUnderTheLiftCriterion) {
+  auto scene = boxBetweenThePads();
+  const HandSpec& hand = scene->robot->hands.front();
+  CollisionWorld world(scene);
+  const HandClosingResult r = closeHand(world, hand, scene->q_start);
+  OwsCache cache;
+  const GraspEvaluator fc(*scene, {}, cache);
+  const GraspScore a = fc.score(r.contacts), b = fc.score(hand, r.q, r.contacts);
+  EXPECT_TRUE(a.accepted && a.force_closure && a.candidate);
+  EXPECT_EQ(a.epsilon, b.epsilon);
+  EXPECT_EQ(a.quality, b.quality);
+  EXPECT_EQ(a.accepted, b.accepted);
+  EXPECT_FALSE(b.lift_margin);
+  EXPECT_EQ(fc.liftCriterion(), nullptr);
+
+  GraspEvaluationOptions lift;
+  lift.criterion = GraspCriterion::kLift;
+  const GraspEvaluator le(*scene, lift, cache);
+  EXPECT_NE(errorOf([&] { le.score(r.contacts); }).find("criterion lift"), std::string::npos);
+  const GraspScore l = le.score(hand, r.q, r.contacts);
+  ASSERT_TRUE(l.lift_margin);
+  EXPECT_EQ(*l.lift_margin, LiftCriterion(*scene).score(hand, r.q, r.contacts).margin);
+  EXPECT_TRUE(l.accepted && l.candidate);
+  EXPECT_EQ(l.epsilon, a.epsilon);  // still computed, for the record
+
+  Scene heavy = *scene;
+  heavy.object.mass = 25.0;
+  EXPECT_TRUE(GraspEvaluator(heavy, {}, cache).score(r.contacts).accepted);
+  const GraspScore h = GraspEvaluator(heavy, lift, cache).score(hand, r.q, r.contacts);
+  ASSERT_TRUE(h.lift_margin);
+  EXPECT_NEAR(*h.lift_margin, *l.lift_margin / 100.0, 1e-6 * *l.lift_margin);
+  EXPECT_FALSE(h.accepted);
+  EXPECT_FALSE(h.candidate);
+  EXPECT_EQ(parseGraspCriterion("lift", "x"), GraspCriterion::kLift);
+  EXPECT_NE(errorOf([] { parseGraspCriterion("slip", "--criterion"); }).find("--criterion: expected force-closure or lift"),
+            std::string::npos);
+}
+
 TEST(LiftCriterion, NeedsMassAndGrip) {
   auto scene = std::make_shared<Scene>(*loadScene(sourcePath("scenes/reference_can.yaml")));
   EXPECT_NO_THROW(LiftCriterion{*scene});

@@ -37,6 +37,8 @@ Plan planBimanual(std::shared_ptr<const Scene> scene, const GraspRrtOptions& rrt
   b.evaluation.cone_sides = rrt.evaluation.cone_sides;
   b.evaluation.min_contacts_per_hand = o.min_contacts_per_hand;
   b.evaluation.single_hand_force_closure = o.single_hand_force_closure;
+  b.evaluation.criterion = rrt.evaluation.criterion;
+  b.evaluation.lift = rrt.evaluation.lift;
   b.pair_resolution_m = rrt.edge_resolution_m;
   return planBimanualGraspRrt(std::move(scene), b, seed);
 }

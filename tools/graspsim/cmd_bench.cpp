@@ -37,6 +37,7 @@ struct BenchOptions {
   unsigned long long seed = 1;
   double timeout = 10.0, min_quality = 0.0, grasp_probability = 0.1;
   BimanualCliOptions bimanual;
+  std::string criterion = "force-closure";
 };
 
 std::string resolveScene(const std::string& s) {
@@ -53,6 +54,7 @@ int runBench(const BenchOptions& o) {
     if (o.suite != "table2") throw Error("--suite", "unknown suite '" + o.suite + "' (available: table2)");
     if (!o.scene.empty()) throw Error("--scene", "the table2 suite sets its own scenes");
     if (!o.hand.empty() || o.min_quality != 0.0) throw Error(o.hand.empty() ? "--min-quality" : "--hand", "the table2 suite sets its own");
+    if (o.criterion != "force-closure") throw Error("--criterion", "the table2 suite compares force-closure planners");
     // The baselines plan 200 grasps per query on compare_obstacle (the paper: 9.6 s): 30 s unless told.
     Table2Options t;
     t.runs = o.runs;
@@ -81,6 +83,7 @@ int runBench(const BenchOptions& o) {
   rrt.hand = o.hand;
   rrt.timeout_s = o.timeout;
   rrt.evaluation.min_quality = o.min_quality;
+  rrt.evaluation.criterion = parseGraspCriterion(o.criterion, "--criterion");
   rrt.grasp_probability = o.grasp_probability;
   const bool bimanual = useBimanualPlanner("grasp-rrt", *scene, o.hand);
   const bool tty = isatty(STDERR_FILENO);
@@ -101,17 +104,19 @@ int runBench(const BenchOptions& o) {
       quality.push_back(plan.grasp.quality);
     }
     if (jsonl) {
-      jsonl << nlohmann::json{{"scene", scene->name},      {"planner", plan.planner},
+      nlohmann::json line{{"scene", scene->name},      {"planner", plan.planner},
                               {"seed", seed},              {"status", plan.status},
                               {"total_time_s", s.total_time_s}, {"rrt_time_s", s.rrt_time_s},
                               {"approach_time_s", s.approach_time_s}, {"score_time_s", s.score_time_s},
                               {"approach_trajectories", s.approach_trajectories}, {"grasp_scores", s.grasp_scores},
                               {"nodes", s.nodes},          {"collision_checks", s.collision_checks},
                               {"quality", plan.grasp.quality}, {"contacts", plan.grasp.contacts.size()},
-                              {"min_quality", o.min_quality}}
-                   .dump()
-            << '\n'
-            << std::flush;
+                              {"min_quality", o.min_quality}};
+      if (o.criterion != "force-closure") {  // the paper's lines stay as they were
+        line["criterion"] = o.criterion;
+        line["lift_margin"] = plan.grasp.lift_margin ? nlohmann::json(*plan.grasp.lift_margin) : nlohmann::json(nullptr);
+      }
+      jsonl << line.dump() << '\n' << std::flush;
     }
     if (tty)
       std::cerr << "\r" << scene->name << ": run " << r + 1 << "/" << o.runs << ", solved " << solved << "   " << std::flush;
@@ -156,6 +161,9 @@ void addBenchCommand(CLI::App& root, int& exit_code) {
   CLI::Option* timeout = sub->add_option("--timeout", o->timeout, "Time-out per run (s; table2: 30 unless given)")->capture_default_str();
   sub->add_option("--min-quality", o->min_quality, "Minimum grasp quality (0: any force-closure grasp)")->capture_default_str();
   sub->add_option("--hand", o->hand, "Hand (default: the scene task's)");
+  sub->add_option("--criterion", o->criterion, "Grasp acceptance: force-closure (the paper's) or lift (see plan --help)")
+      ->check(CLI::IsMember({"force-closure", "lift"}))
+      ->capture_default_str();
   sub->add_option("--grasp-probability", o->grasp_probability,
                   "Grasp-RRT: probability of a grasp attempt per iteration (the authors' 0.1)")->capture_default_str();
   sub->add_option("--out", o->out, "Write one JSON object per run to this file");

@@ -28,6 +28,7 @@ struct PlanOptions {
   BimanualCliOptions bimanual;
   BaselineArgs baseline;
   bool quiet = false;
+  std::string criterion = "force-closure";
 };
 
 void validate(const PlanOptions& o) {
@@ -46,9 +47,13 @@ void validate(const PlanOptions& o) {
   if (o.planner != "grasp-rrt" && o.planner != "bimanual" && !isBaselinePlanner(o.planner))
     throw Error("--planner", "unknown planner '" + o.planner + "' (available: grasp-rrt, bimanual, rrt, ik-rrt)");
   validateBaselineArgs(o.baseline);
+  if (isBaselinePlanner(o.planner) && parseGraspCriterion(o.criterion, "--criterion") != GraspCriterion::kForceClosure)
+    throw Error("--criterion", "the baselines (rrt, ik-rrt) plan force-closure grasp sets; lift is for grasp-rrt and bimanual");
 }
 
-int runPlan(const PlanOptions& o) {
+int runPlan(const PlanOptions& given) {
+  PlanOptions o = given;
+  o.rrt.evaluation.criterion = parseGraspCriterion(o.criterion, "--criterion");
   validate(o);
   const auto scene = loadScene(o.scene);
   if (!o.out.empty()) {
@@ -66,7 +71,9 @@ int runPlan(const PlanOptions& o) {
               << s.nodes << " nodes, " << s.approach_trajectories << " approaches, " << s.grasp_scores << " grasp scores";
     if (plan.success()) {
       std::cerr << "; grasp: " << plan.grasp.contacts.size() << " contacts, quality " << std::setprecision(4)
-                << plan.grasp.quality << ", pruned path " << plan.arms[0].pruned_path.size() << " waypoints";
+                << plan.grasp.quality;
+      if (plan.grasp.lift_margin) std::cerr << ", lift margin " << *plan.grasp.lift_margin;
+      std::cerr << ", pruned path " << plan.arms[0].pruned_path.size() << " waypoints";
       for (std::size_t k = 1; k < plan.arms.size(); ++k)  // bimanual: one path per arm
         std::cerr << (k == 1 ? " (" + plan.arms[0].hand + ")" : "") << ", " << plan.arms[k].pruned_path.size() << " ("
                   << plan.arms[k].hand << ")";
@@ -94,6 +101,11 @@ void addPlanCommand(CLI::App& root, int& exit_code) {
   sub->add_option("--min-quality", o->rrt.evaluation.min_quality, "Minimum grasp quality rho (0: any force-closure grasp)")
       ->capture_default_str();
   sub->add_option("--min-contacts", o->rrt.evaluation.min_contacts, "Minimum contacts on the object")->capture_default_str();
+  sub->add_option("--criterion", o->criterion,
+                  "Grasp acceptance: force-closure (the paper's) or lift (finger torques within the hand's grip hold the "
+                  "lifted weight, grasp/lift_criterion.h)")
+      ->check(CLI::IsMember({"force-closure", "lift"}))
+      ->capture_default_str();
   sub->add_option("--anytime", o->rrt.anytime_s, "Keep searching for S seconds and return the best grasp (0: stop at the first)")
       ->capture_default_str();
   sub->add_option("--grasp-probability", o->rrt.grasp_probability, "Probability of a grasp attempt per iteration")

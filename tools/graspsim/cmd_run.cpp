@@ -31,6 +31,7 @@ struct RunOptions {
   double timeout = 10.0, min_quality = 0.0;
   long iterations = 0;
   FrameOutput frames;
+  std::string criterion = "force-closure";
 };
 
 /// The plan in one picture: the grasp with tree, approach movements, paths, friction cones and
@@ -65,6 +66,7 @@ int runRun(const RunOptions& o) {
   rrt.timeout_s = o.timeout;
   rrt.max_iterations = o.iterations;
   rrt.evaluation.min_quality = o.min_quality;
+  rrt.evaluation.criterion = parseGraspCriterion(o.criterion, "--criterion");
   const bool bimanual = useBimanualPlanner("grasp-rrt", *scene, "");
   rrt.record_search = !bimanual;  // the bimanual planner records no search
   const Plan plan = bimanual ? planBimanual(scene, rrt, {}, o.seed) : planGraspRrt(scene, rrt, o.seed);
@@ -100,6 +102,9 @@ void addRunCommand(CLI::App& root, int& exit_code) {
   sub->add_option("--timeout", o->timeout, "Planning time-out (s; 0: none, needs --iterations)")->capture_default_str();
   sub->add_option("--iterations", o->iterations, "Planning iteration budget (0: unlimited)")->capture_default_str();
   sub->add_option("--min-quality", o->min_quality, "Minimum grasp quality")->capture_default_str();
+  sub->add_option("--criterion", o->criterion, "Grasp acceptance: force-closure (the paper's) or lift (see plan --help)")
+      ->check(CLI::IsMember({"force-closure", "lift"}))
+      ->capture_default_str();
   sub->add_option("--out", o->out, "Output directory")->capture_default_str();
   addFrameOptions(*sub, o->frames);
   sub->add_option("--summary", o->summary, "Render the plan with its search overlays into FILE.png");
