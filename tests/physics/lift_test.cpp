@@ -47,11 +47,12 @@ LiftTestOptions shortHold() {
 }
 
 // The planned grasp of the 0.3 kg spray bottle (5 contacts, thumb against four fingers). The
-// grip: 0.5 N m per finger joint gives ~56 N of normal force in total (measured), against the
-// 2.9 N weight and μ = 0.6 — an order of magnitude of reserve, so the thresholds (90 %
-// rise, < 2 cm slip, < 10 deg turn) are met with room: measured rise 0.0988 m, slip 5.7 mm, 3.1 deg
-// (the slip moves by a few mm with any change of the contact geometry: 3.9 mm / 2.5 deg before the
-// object's hulls got tight bounding boxes, which changed Bullet's contact points).
+// grip, the hand description's (0.6 N m distal, 1.0 N m proximal joints, robots/README.md),
+// gives ~105 N of normal force in total (measured), against the 2.9 N weight and μ = 0.6 — an
+// order of magnitude of reserve, so the thresholds (90 % rise, < 2 cm slip, < 10 deg
+// turn) are met with room: measured rise 0.098 m, slip 2.0 mm, 1.4 deg (with the earlier 0.5 N m
+// on every joint: 56 N, rise 0.100 m, slip 1.5 mm, 0.8 deg; the slip moves by a few mm with any
+// change of the contact geometry or the grip).
 TEST(LiftTest, PlannedGraspHolds) {
   const LiftVerdict& v = heldRun();
   RecordProperty("verdict", verdictToJson(v));
@@ -109,8 +110,10 @@ TEST(LiftTest, OneFingerDrops) {
   }
 }
 
-// 20 x heavier (6 kg, 59 N): the 56 N of squeeze give at most 2 * 0.6 * ~28 N = 34 N of
-// friction on the two opposing sides, less than the weight, so the bottle must slide out.
+// 20 x heavier (6 kg, 59 N): the squeeze (105 N in all on the light bottle) would give at most
+// 2 * 0.6 * ~52 N = 63 N of friction if it all pressed on two opposing sides, no reserve over the
+// weight, and the thumb-against-fingers contacts are not all opposed; measured: the bottle stays
+// down (rise -3 mm; with the earlier 0.5 N m grip too).
 TEST(LiftTest, TwentyTimesHeavierDrops) {
   Scene heavy = *sprayBottle().scene;
   heavy.object.mass *= 20.0;
@@ -172,8 +175,8 @@ TEST(LiftTest, DrawerCupPlannedGraspHolds) {
   open.mutation = HandMutation::Open;
   EXPECT_FALSE(runLiftTest(*scene, plan, open, path).held);
   // The broken versions of the same grasp: one finger (the first, the thumb) with the
-  // others limp, and the 0.2 kg cup made 20x heavier (39 N, against the ~0.5 N m per joint
-  // that a grip of a few tens of newtons gives; see PlannedGraspHolds for the spray bottle).
+  // others limp, and the 0.2 kg cup made 20x heavier (39 N, against the 0.6-1.0 N m per joint
+  // of the hand's grip; see PlannedGraspHolds for the spray bottle).
   LiftTestOptions one = shortHold();
   one.mutation = HandMutation::OneFinger;
   EXPECT_FALSE(runLiftTest(*scene, plan, one, path).held);

@@ -26,9 +26,9 @@ const PandaFixture& mugPinch() {
   return f;
 }
 
-// The 0.25 kg mug at μ = 0.6 needs 2 μ F > m (g + a_lift) = 2.6 N, F > 2.2 N per pad. The grip
-// rule gives each pad a quarter of its 70 N URDF effort, 17.5 N: 8x the need. Measured: held,
-// rise 0.099 m, slip < 0.1 mm, < 0.1 deg, 31.6 N of normal force in all.
+// The 0.25 kg mug at μ = 0.6 needs 2 μ F > m (g + a_lift) = 2.6 N, F > 2.2 N per pad. The hand
+// description gives each pad 20 N (robots/README.md): 9x the need. Measured: held, rise 0.099 m,
+// slip < 0.1 mm, < 0.1 deg, 36.2 N of normal force in all (31.6 N with the earlier 17.5 N).
 TEST(PandaLiftTest, PlannedPinchOfMugHolds) {
   const PandaFixture& f = mugPinch();
   const LiftVerdict v = runLiftTest(*f.scene, f.plan);
@@ -39,8 +39,8 @@ TEST(PandaLiftTest, PlannedPinchOfMugHolds) {
   EXPECT_LT(v.slip_m, 0.02);
   EXPECT_LT(v.rotation_deg, 10.0);
   EXPECT_FALSE(v.drop_time_s.has_value());
-  // The pads press with most of their 17.5 N each (an N m option read as N would give 0.5 N).
-  EXPECT_GT(v.grip_force_n, 17.5);
+  // The pads press with most of their 20 N each (an N m grip read as N would give 0.6 N).
+  EXPECT_GT(v.grip_force_n, 20.0);
   EXPECT_GE(v.hand_contacts, 2);
   EXPECT_LT(v.max_penetration_m, 0.002);
   // The arm follows the retimed path (the URDF's 2.175 / 2.61 rad/s limits): the approach takes

@@ -10,9 +10,11 @@
 #include "dynamics/lift_test.h"
 #include "dynamics/simulation.h"
 #include "geometry/mesh.h"
+#include "grasp/bimanual_evaluation.h"
 #include "grasp/grasp_evaluation.h"
 #include "grasp/hand_closing.h"
 #include "grasp/lift_criterion.h"
+#include "plan/plan.h"
 #include "robot/kinematics.h"
 #include "scene/scene.h"
 #include "test_util.h"
@@ -231,6 +233,82 @@ TEST(LiftCriterion, EvaluatorAcceptsByTheMarginUnderTheLiftCriterion) {
   EXPECT_FALSE(h.candidate);
   EXPECT_EQ(parseGraspCriterion("lift", "x"), GraspCriterion::kLift);
   EXPECT_NE(errorOf([] { parseGraspCriterion("slip", "--criterion"); }).find("--criterion: expected force-closure or lift"),
+            std::string::npos);
+}
+
+/// One arm of a recorded plan as the criterion sees it: the scene's start with the arm at the
+/// end of its path and the fingers closed, its contacts.
+LiftHand liftHandOf(const Scene& scene, const Plan& plan, std::size_t arm_index) {
+  const RobotModel& m = scene.robot->model;
+  const PlanArm& arm = plan.arms[arm_index];
+  LiftHand h;
+  h.hand = &scene.robot->requireHand(arm.hand, "plan");
+  h.q = scene.q_start;
+  for (std::size_t c = 0; c < arm.joint_names.size(); ++c) h.q[m.joints[m.findJoint(arm.joint_names[c])].q_index] = arm.pruned_path.back()[c];
+  for (const auto& [name, v] : arm.grasp.hand_joint_values) h.q[m.joints[m.findJoint(name)].q_index] = v;
+  for (const auto& c : arm.grasp.contacts) {
+    GraspContactPoint g;
+    g.link = m.findLink(c.link);
+    g.p_W = c.p;
+    g.n_W = c.n;
+    h.contacts.push_back(g);
+  }
+  return h;
+}
+
+// Two hands: the LP over the union of their contacts, each finger within its own grip. On the
+// bimanual wok plan (held in the lift test, tests/physics/bimanual_lift_test.cpp): every joint of
+// the problem belongs to the hand whose contact needs it; scaling every grip scales the margin
+// (the LP is homogeneous), weakening one hand alone lowers it by less; the bimanual evaluator
+// under the lift criterion reports the same margin and accepts the pair.
+TEST(LiftCriterion, BimanualUnionKeepsEachFingerInItsOwnLimits) {
+  const auto scene = loadScene(sourcePath("scenes/sideboard_wok.yaml"));
+  const Plan plan = loadPlan(sourcePath("tests/physics/data/sideboard_wok.bimanual.plan.json"));
+  ASSERT_EQ(plan.arms.size(), 2u);
+  const std::vector<LiftHand> hands{liftHandOf(*scene, plan, 0), liftHandOf(*scene, plan, 1)};
+  const LiftCriterion crit(*scene);
+  const GraspForceProblem pr = crit.problem(hands);
+  std::size_t c = 0;
+  for (const LiftHand& h : hands)
+    for (std::size_t k = 0; k < h.contacts.size(); ++k, ++c)
+      for (const auto& [j, col] : pr.contacts[c].jacobian) {
+        bool own = false;
+        for (const auto& f : h.hand->fingers)
+          for (const auto& fj : f.joints) own = own || scene->robot->model.joints[fj.joint].name == pr.joints[j].name;
+        EXPECT_TRUE(own) << pr.joints[j].name << " carries a contact of hand " << h.hand->name;
+      }
+  const double m = crit.score(hands).margin;
+  EXPECT_GT(m, 1.0);  // held in the lift test
+
+  auto weaker = [&](bool left, bool right) {
+    auto robot = std::make_shared<Robot>(*scene->robot);
+    for (auto& h : robot->hands)
+      if ((h.name == hands[0].hand->name && left) || (h.name == hands[1].hand->name && right))
+        for (auto& f : h.fingers)
+          for (auto& fj : f.joints) *fj.grip_effort *= 0.5;
+    Scene s = *scene;
+    s.robot = robot;
+    std::vector<LiftHand> hs = hands;
+    for (auto& h : hs) h.hand = robot->findHand(h.hand->name);
+    return LiftCriterion(s).score(hs).margin;
+  };
+  EXPECT_NEAR(weaker(true, true), 0.5 * m, 1e-6 * m);
+  const double one = weaker(false, true);
+  EXPECT_LT(one, m * (1 - 1e-6));
+  EXPECT_GT(one, 0.5 * m * (1 + 1e-6));
+
+  OwsCache cache;
+  BiGraspEvaluationOptions bo;
+  bo.min_contacts_per_hand = 1;
+  bo.criterion = GraspCriterion::kLift;
+  const BiGraspEvaluator be(*scene, bo, cache);
+  const BiGraspScore bs = be.evaluate(be.scoreHand(*hands[0].hand, hands[0].q, hands[0].contacts),
+                                      be.scoreHand(*hands[1].hand, hands[1].q, hands[1].contacts));
+  EXPECT_EQ(bs.verdict, BiGraspVerdict::kAccepted);
+  ASSERT_TRUE(bs.combined.lift_margin);
+  EXPECT_EQ(*bs.combined.lift_margin, m);
+  // Without the hands' configurations the lift criterion cannot judge.
+  EXPECT_NE(errorOf([&] { be.evaluate(be.scoreHand(hands[0].contacts), be.scoreHand(hands[1].contacts)); }).find("criterion lift"),
             std::string::npos);
 }
 
