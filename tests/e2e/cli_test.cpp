@@ -54,6 +54,8 @@ TEST(Cli, InfoOnTheDefaultSceneAsJson) {
   EXPECT_GE(j["joints"].size(), 34u);
   EXPECT_TRUE(j["start"]["valid"].get<bool>()) << j["start"]["detail"];
   EXPECT_EQ(j["hands"].size(), 2u);
+  // The grip per finger joint (robots/README.md): the thumb's J0 and J1.
+  EXPECT_EQ(j["hands"][0]["fingers"][0]["grip_effort"], nlohmann::json::parse("[1.0, 0.6]"));
   const CliRun text = graspsim("info " + q(src("scenes/kitchen_drawer_cup.yaml")));
   EXPECT_EQ(text.code, 0);
   EXPECT_NE(text.out.find("collision-free"), std::string::npos);

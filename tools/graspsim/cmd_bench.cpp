@@ -125,7 +125,7 @@ int runBench(const BenchOptions& o) {
   std::cout << std::fixed << std::setprecision(3);
   std::cout << (bimanual ? "Bimanual Grasp-RRT on " : "Grasp-RRT on ") << scene->name << " (hand "
             << (bimanual ? std::string("both") : o.hand.empty() ? scene->task.hands.front() : o.hand)
-            << ", min quality " << o.min_quality << ", grasp probability " << o.grasp_probability << ", time-out "
+            << ", min quality " << o.min_quality << (o.criterion == "lift" ? ", criterion lift" : "") << ", grasp probability " << o.grasp_probability << ", time-out "
             << o.timeout << " s, seeds " << o.seed << ".."
             << o.seed + o.runs - 1 << ")\n";
   if (bimanual) std::cout << bimanualSettings(*scene, o.bimanual) << '\n';

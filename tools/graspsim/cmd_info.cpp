@@ -82,9 +82,13 @@ nlohmann::json robotJson(const Robot& robot) {
   for (const auto& h : robot.hands) {
     nlohmann::json fingers = nlohmann::json::array();
     for (const auto& f : h.fingers) {
-      nlohmann::json fj = nlohmann::json::array();
-      for (const auto& k : f.joints) fj.push_back(m.joints[k.joint].name);
-      fingers.push_back({{"name", f.name}, {"joints", fj}});
+      nlohmann::json fj = nlohmann::json::array(), grip = nlohmann::json::array();
+      for (const auto& k : f.joints) {
+        fj.push_back(m.joints[k.joint].name);
+        // N m (revolute) or N (prismatic); null where the hand description gives none.
+        grip.push_back(k.grip_effort ? nlohmann::json(*k.grip_effort) : nlohmann::json(nullptr));
+      }
+      fingers.push_back({{"name", f.name}, {"joints", fj}, {"grip_effort", grip}});
     }
     nlohmann::json preshapes = nlohmann::json::array();
     for (const auto& p : h.preshapes) preshapes.push_back(p.name);
