@@ -112,6 +112,8 @@ GraspForceProblem LiftCriterion::problem(const std::vector<LiftHand>& hands) con
             index[fj.joint] = static_cast<int>(pr.joints.size());
             pr.joints.push_back({j.name, fj.direction, *fj.grip_effort});
           }
+          // The column at the object's surface point, which closeHand leaves within the contact
+          // distance (2 mm) of the link: a lever-arm error of at most 2 mm in 40-100 mm.
           // The joint frame in world: the child link's frame before the joint's own motion.
           const Eigen::Isometry3d X_WJ = st.X_WL[j.parent_link] * j.X_PJ;
           const Eigen::Vector3d a_W = X_WJ.linear() * j.axis;
