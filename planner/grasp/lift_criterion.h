@@ -18,17 +18,19 @@
 //   direction in O, a_lift the lift test's acceleration (LiftTestOptions::lift_acceleration,
 //   0.5 m/s^2; the planner cannot include the simulator, so a test checks the two defaults agree);
 // - the same load tilted by tilt_deg (30 deg) from -u toward tilt_directions (6) azimuths, 60 deg
-//   apart, the first toward the object's x axis projected on the horizontal plane (its y axis
-//   if x is vertical). They stand for the hand's orientation not being held exactly while the
+//   apart, the first toward the object's x axis projected on the horizontal plane (any horizontal
+//   direction if x is vertical). They stand for the hand's orientation not being held exactly while the
 //   arm lifts and carries (and horizontal accelerations: a 30 deg tilt of the load is what a
 //   horizontal acceleration of g tan 30 deg = 5.7 m/s^2 adds, four times the lift test's shake
-//   peak of 1.3 m/s^2). Six azimuths cover every horizontal direction within cos 30 deg of the
+//   peak of 1.3 m/s^2). Six azimuths leave no horizontal direction more than 30 deg from the
 //   nearest, so no grasp passes that only holds against one side.
 // - safety_factor 1.5: humans lift with a grip 1.2-1.4 times the one at which the object would
 //   slip (Johansson and Westling 1984); the planning mu is already discounted (friction_margin
-//   0.8), so 1.5 covers what else the model leaves out: the finger links' own weight on their
-//   motors, the contact points moving as the squeeze settles, the dynamic peaks of the lift
-//   controller beyond a_lift.
+//   0.8), so 1.5 covers what else the model leaves out: the contact points moving as the squeeze
+//   settles, the dynamic peaks of the lift controller beyond a_lift, and part of the finger
+//   links' own weight on their motors. Only part: ARMAR-III's finger links weigh 0.5 kg each,
+//   which can take up to ~0.14 N m of a distal joint's 0.6 N m and ~0.4 N m of a proximal
+//   joint's 1.0 N m, depending on the finger's pose (not modelled; see grasp_force_lp.h).
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
