@@ -18,9 +18,9 @@
 //   direction in O, a_lift the lift test's acceleration (LiftTestOptions::lift_acceleration,
 //   0.5 m/s^2; the planner cannot include the simulator, so a test checks the two defaults agree);
 // - the same load tilted by tilt_deg (30 deg) from -u toward tilt_directions (6) azimuths, 60 deg
-//   apart, the first toward the object's x axis projected on the horizontal plane (any horizontal
-//   direction if x is vertical). They stand for the hand's orientation not being held exactly while the
-//   arm lifts and carries (and horizontal accelerations: a 30 deg tilt of the load is what a
+//   apart, the first toward the object's x axis projected on the horizontal plane (any
+//   horizontal direction if x is vertical). They stand for the hand's orientation not being held
+//   exactly while the arm lifts and carries (and horizontal accelerations: a 30 deg tilt of the load is what a
 //   horizontal acceleration of g tan 30 deg = 5.7 m/s^2 adds, four times the lift test's shake
 //   peak of 1.3 m/s^2). Six azimuths leave no horizontal direction more than 30 deg from the
 //   nearest, so no grasp passes that only holds against one side.
