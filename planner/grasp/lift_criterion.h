@@ -20,9 +20,9 @@
 // - the same load tilted by tilt_deg (30 deg) from -u toward tilt_directions (6) azimuths, 60 deg
 //   apart, the first toward the object's x axis projected on the horizontal plane (any
 //   horizontal direction if x is vertical). They stand for the hand's orientation not being held
-//   exactly while the arm lifts and carries (and horizontal accelerations: a 30 deg tilt of the load is what a
-//   horizontal acceleration of g tan 30 deg = 5.7 m/s^2 adds, four times the lift test's shake
-//   peak of 1.3 m/s^2). Six azimuths leave no horizontal direction more than 30 deg from the
+//   exactly while the arm lifts and carries, and for horizontal accelerations: a 30 deg tilt of
+//   the load is what a horizontal acceleration of g tan 30 deg = 5.7 m/s^2 does, four times the
+//   lift test's shake peak of 1.3 m/s^2. Six azimuths leave no horizontal direction more than 30 deg from the
 //   nearest, so no grasp passes that only holds against one side.
 // - safety_factor 1.5: humans lift with a grip 1.2-1.4 times the one at which the object would
 //   slip (Johansson and Westling 1984); the planning mu is already discounted (friction_margin
