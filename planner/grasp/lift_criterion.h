@@ -33,7 +33,7 @@
 //   joint's 1.0 N m, depending on the finger's pose (not modelled; see grasp_force_lp.h).
 
 //
-// Measured (tools/plan-and-verify, 10 s time-out, the hand description's grips, at 37f4cd6):
+// Measured (tools/plan-and-verify, 10 s time-out, the hand description's grips, at e5b2687):
 // planned and held in the lift test, force closure -> lift criterion: compare_free seeds 1-30
 // 21/30 -> 26/30, reference_can 21/30 -> 29/30 (median planning time 0.1 -> 0.4 s: more grasps
 // are scored before one passes); compare_obstacle seeds 1-10 5/10 -> 3/10 (fewer grasps pass
