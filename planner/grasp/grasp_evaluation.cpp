@@ -49,6 +49,12 @@ GraspScore GraspEvaluator::score(const std::vector<GraspContactPoint>& contacts)
   return forceClosureScore(contacts);
 }
 
+GraspScore GraspEvaluator::score(const HandSpec& hand, const Eigen::VectorXd& q_full,
+                                 const std::vector<GraspContactPoint>& contacts) const {
+  if (!lift_) return forceClosureScore(contacts);  // the planner's hot path under the paper's criterion
+  return score({LiftHand{&hand, q_full, contacts}});
+}
+
 GraspScore GraspEvaluator::score(const std::vector<LiftHand>& hands) const {
   std::vector<GraspContactPoint> all;
   for (const auto& h : hands) all.insert(all.end(), h.contacts.begin(), h.contacts.end());

@@ -70,10 +70,8 @@ class GraspEvaluator {
   /// The same, with the hands' closed configurations, which kLift needs (one LiftHand per hand;
   /// the contacts are their union). Under kForceClosure identical to score(contacts).
   GraspScore score(const std::vector<LiftHand>& hands) const;
-  /// One hand closed at q_full.
-  GraspScore score(const HandSpec& hand, const Eigen::VectorXd& q_full, const std::vector<GraspContactPoint>& contacts) const {
-    return score({LiftHand{&hand, q_full, contacts}});
-  }
+  /// One hand closed at q_full (under kForceClosure: score(contacts), nothing copied).
+  GraspScore score(const HandSpec& hand, const Eigen::VectorXd& q_full, const std::vector<GraspContactPoint>& contacts) const;
   /// Force closure, ε and ϱ alone, under either criterion (the record of a hand's own grasp).
   GraspScore forceClosureScore(const std::vector<GraspContactPoint>& contacts) const;
   /// The lift criterion (kLift only, else nullptr).

@@ -16,6 +16,7 @@
 #include "motion/motion_validator.h"
 #include "motion/path_pruning.h"
 #include "scene/scene.h"
+#include "grasp_scenes.h"
 #include "test_util.h"
 
 namespace graspsim {
@@ -195,33 +196,8 @@ TEST(Approach, ClampingAtAJointLimitStillReachesTheTarget) {
   EXPECT_DOUBLE_EQ(v.fullConfiguration(r.path.front())[k], m.upperLimits()[k]);
 }
 
-/// A cylinder (r 25 mm) placed in the open left hand at the start configuration, axis along
-/// the finger-joint axes, 20 mm beyond the GCP toward the fingertips.
-std::shared_ptr<Scene> cylinderInHand() {
-  auto scene = std::make_shared<Scene>(*loadScene(sourcePath("scenes/reference_can.yaml")));
-  const HandSpec& hand = scene->robot->requireHand("left", "t");
-  RobotState s;
-  s.q = scene->q_start;
-  updateKinematics(scene->robot->model, scene->X_WR, s);
-  const Eigen::Isometry3d X_WH = framePose(scene->robot->model, s, hand.base_link);
-  const Eigen::Isometry3d X_WG = framePose(scene->robot->model, s, hand.gcp_frame);
-  Eigen::Isometry3d X_WO = Eigen::Isometry3d::Identity();
-  Eigen::Matrix3d R;
-  R.col(2) = X_WH.linear().col(1);
-  R.col(0) = X_WH.linear().col(0);
-  R.col(1) = R.col(2).cross(R.col(0));
-  X_WO.linear() = R;
-  X_WO.translation() = X_WG.translation() + X_WH.linear().col(2) * 0.02;
-  scene->object.mesh = std::make_shared<TriangleMesh>(Shape::cylinder(0.025, 0.2).toMesh(48));
-  scene->object.sim_mesh = scene->object.mesh;
-  scene->object.com_O = Eigen::Vector3d::Zero();
-  scene->object.X_WO = X_WO;
-  scene->environment.clear();
-  return scene;
-}
-
 TEST(HandClosing, WrapsACylinderWithContactsFacingTheFingers) {
-  const auto scene = cylinderInHand();
+  const auto scene = test::cylinderInHand();
   CollisionWorld world(scene);
   ASSERT_TRUE(world.check(scene->q_start).valid);
   const HandSpec& hand = scene->robot->requireHand("left", "t");
@@ -245,36 +221,12 @@ TEST(HandClosing, WrapsACylinderWithContactsFacingTheFingers) {
   EXPECT_TRUE(eval.score(r.contacts).force_closure);
 }
 
-/// The Panda-like gripper open at its start configuration with a 40 x 30 x 30 mm box centred
-/// on its GCP, 40 mm across the jaws (which open to 80 mm).
-std::shared_ptr<Scene> boxBetweenThePads(ContactModel model) {
-  auto scene = std::make_shared<Scene>(*loadScene(sourcePath("scenes/panda_table_mug.yaml")));
-  auto robot = std::make_shared<Robot>(*scene->robot);
-  robot->hands.front().contact_model = model;
-  scene->robot = robot;
-  const HandSpec& hand = robot->hands.front();
-  Eigen::VectorXd q = scene->q_start;
-  applyPreshape(hand, 0, q);
-  scene->q_start = q;
-  RobotState s;
-  s.q = q;
-  updateKinematics(robot->model, scene->X_WR, s);
-  const Eigen::Isometry3d X_WH = framePose(robot->model, s, hand.base_link);
-  scene->object.mesh = std::make_shared<TriangleMesh>(Shape::box({0.03, 0.04, 0.03}).toMesh());
-  scene->object.sim_mesh = scene->object.mesh;
-  scene->object.com_O = Eigen::Vector3d::Zero();
-  scene->object.X_WO = X_WH;  // box axes = hand axes: its 40 mm side along the jaw axis (hand y)
-  scene->object.X_WO.translation() = framePose(robot->model, s, hand.gcp_frame).translation();
-  scene->environment.clear();
-  return scene;
-}
-
 /// Two flat pads on two parallel faces: one point per pad can never be force closure (no
 /// torque about the line between the points); the patches, spread over the pads' overlap with
 /// the faces, are.
 TEST(HandClosing, PadPatchesMakeAPinchForceClosure) {
   for (ContactModel model : {ContactModel::Point, ContactModel::Patch}) {
-    const auto scene = boxBetweenThePads(model);
+    const auto scene = test::boxBetweenThePads(model);
     CollisionWorld world(scene);
     ASSERT_TRUE(world.check(scene->q_start).valid) << world.check(scene->q_start).describe();
     const HandSpec& hand = scene->robot->hands.front();

@@ -17,12 +17,15 @@
 #include "plan/plan.h"
 #include "robot/kinematics.h"
 #include "scene/scene.h"
+#include "grasp_scenes.h"
 #include "test_util.h"
 
 namespace graspsim {
 namespace {
 
 using test::errorOf;
+using test::boxBetweenThePads;
+using test::cylinderInHand;
 using test::sourcePath;
 
 // The criterion plans with the lift test's acceleration and the simulator's gravity; the
@@ -62,27 +65,6 @@ TEST(LiftCriterion, WrenchSetIsTheLiftedWeightAndItsTilts) {
   EXPECT_NE(errorOf([&] { liftWrenchSet(0.0, up, Eigen::Vector3d::UnitX(), {}); }).find("mass"), std::string::npos);
 }
 
-/// The Panda-like gripper open at its start with a 40 x 30 x 30 mm box centred on its GCP, 40 mm
-/// across the jaws (the scene's mug mass and friction).
-std::shared_ptr<Scene> boxBetweenThePads() {
-  auto scene = std::make_shared<Scene>(*loadScene(sourcePath("scenes/panda_table_mug.yaml")));
-  const HandSpec& hand = scene->robot->hands.front();
-  Eigen::VectorXd q = scene->q_start;
-  applyPreshape(hand, 0, q);
-  scene->q_start = q;
-  RobotState s;
-  s.q = q;
-  updateKinematics(scene->robot->model, scene->X_WR, s);
-  const Eigen::Isometry3d X_WH = framePose(scene->robot->model, s, hand.base_link);
-  scene->object.mesh = std::make_shared<TriangleMesh>(Shape::box({0.03, 0.04, 0.03}).toMesh());
-  scene->object.sim_mesh = scene->object.mesh;
-  scene->object.com_O = Eigen::Vector3d::Zero();
-  scene->object.X_WO = X_WH;  // box axes = hand axes: its 40 mm side along the jaw axis (hand y)
-  scene->object.X_WO.translation() = framePose(scene->robot->model, s, hand.gcp_frame).translation();
-  scene->environment.clear();
-  return scene;
-}
-
 // Two pads of 20 N (the hand description's grip) pinch a 0.25 kg box at mu = 0.6 x 0.8: the
 // vertical wrench is held by friction alone, so its margin is 2 mu F / W, W = m (g + a) 1.5,
 // up to the 8-sided pyramid's azimuth (an inscribed pyramid carries between cos(pi/8) and 1
@@ -117,30 +99,6 @@ TEST(LiftCriterion, PadPinchMarginFollowsTheGrip) {
   const LiftCriterion doubled(*scene);
   const LiftScore s2 = doubled.score(robot->hands.front(), r.q, r.contacts);
   for (std::size_t k = 0; k < s.margins.size(); ++k) EXPECT_NEAR(s2.margins[k], 2 * s.margins[k], 1e-6 * s2.margins[k]) << k;
-}
-
-/// A cylinder (r 25 mm) in the open left ARMAR-III hand at the start configuration.
-std::shared_ptr<Scene> cylinderInHand() {
-  auto scene = std::make_shared<Scene>(*loadScene(sourcePath("scenes/reference_can.yaml")));
-  const HandSpec& hand = scene->robot->requireHand("left", "t");
-  RobotState s;
-  s.q = scene->q_start;
-  updateKinematics(scene->robot->model, scene->X_WR, s);
-  const Eigen::Isometry3d X_WH = framePose(scene->robot->model, s, hand.base_link);
-  const Eigen::Isometry3d X_WG = framePose(scene->robot->model, s, hand.gcp_frame);
-  Eigen::Isometry3d X_WO = Eigen::Isometry3d::Identity();
-  Eigen::Matrix3d R;
-  R.col(2) = X_WH.linear().col(1);
-  R.col(0) = X_WH.linear().col(0);
-  R.col(1) = R.col(2).cross(R.col(0));
-  X_WO.linear() = R;
-  X_WO.translation() = X_WG.translation() + X_WH.linear().col(2) * 0.02;
-  scene->object.mesh = std::make_shared<TriangleMesh>(Shape::cylinder(0.025, 0.2).toMesh(48));
-  scene->object.sim_mesh = scene->object.mesh;
-  scene->object.com_O = Eigen::Vector3d::Zero();
-  scene->object.X_WO = X_WO;
-  scene->environment.clear();
-  return scene;
 }
 
 // The torque map: each contact's Jacobian column for joint j is how fast the contact point,
