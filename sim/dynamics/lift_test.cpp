@@ -235,6 +235,8 @@ class LiftTrial {
 
 LiftTrial::LiftTrial(const Scene& scene, const Plan& plan, const LiftTestOptions& opt, const std::string& where)
     : scene_(scene), plan_(plan), opt_(opt), model_(scene.robot->model), dt_(opt.sim.time_step) {
+  if (opt.grip_effort && !(std::isfinite(*opt.grip_effort) && *opt.grip_effort > 0.0))
+    throw Error("grip_effort", "must be a finite number > 0, got " + fmt(*opt.grip_effort));
   validatePlanForScene(scene, plan, where);
   lower_ = model_.lowerLimits();
   upper_ = model_.upperLimits();
@@ -302,10 +304,19 @@ void LiftTrial::setUpFingers() {
         const Joint& joint = jointOf(c.q);
         const double margin = joint.type == JointType::Prismatic ? opt_.squeeze_margin_prismatic : opt_.squeeze_margin;
         c.target = std::clamp(closed + margin * fj.direction, lower_[c.q], upper_[c.q]);
-        if (!(joint.max_effort > 0))
-          throw Error(model_.source, "joint " + joint.name + ": a finger joint needs an effort limit > 0 (<limit effort=...>) "
-                                     "for the lift test's grip");
-        c.effort = opt_.grip_effort > 0 ? std::min(opt_.grip_effort, joint.max_effort) : opt_.grip_effort_fraction * joint.max_effort;
+        // The grip: the hand description's (one grip model for the planner and the simulator),
+        // or the option's override, which the motor cannot exceed.
+        if (opt_.grip_effort) {
+          if (!(joint.max_effort > 0))
+            throw Error(model_.source, "joint " + joint.name + ": a finger joint needs an effort limit > 0 (<limit effort=...>) "
+                                       "for the lift test's grip");
+          c.effort = std::min(*opt_.grip_effort, joint.max_effort);
+        } else if (fj.grip_effort) {
+          c.effort = *fj.grip_effort;
+        } else {
+          throw Error(scene_.robot->hands_source, "hands." + hand.name + ": finger joint " + joint.name +
+                                                      " has no grip_effort (nor has the hand); the lift test needs the grip (robots/README.md)");
+        }
         if (opt_.mutation == HandMutation::Open) c.closed = c.target = c.open;
         if (opt_.mutation == HandMutation::OneFinger && static_cast<int>(f) != opt_.active_finger) c.limp = true;
         fingers_.push_back(c);
