@@ -33,14 +33,15 @@
 //   joint's 1.0 N m, depending on the finger's pose (not modelled; see grasp_force_lp.h).
 
 //
-// Measured (tools/plan-and-verify, 10 s time-out, the hand description's grips, at e5b2687):
-// planned and held in the lift test, force closure -> lift criterion: compare_free seeds 1-30
-// 21/30 -> 26/30, reference_can 21/30 -> 29/30 (median planning time 0.1 -> 0.4 s: more grasps
-// are scored before one passes); compare_obstacle seeds 1-10 5/10 -> 3/10 (fewer grasps pass
-// within the time-out; all three held); kitchen_drawer_cup seeds 1-10 0/10 either way. Of the
-// 60 force-closure grasps on compare_free and reference_can, 42 held; 10 had a lift margin >= 1
-// and 9 of those held, 17 of the 18 that dropped had a margin < 1 (median margin of the held
-// ones 0.36, of the dropped 0.04): the criterion is conservative, and what it accepts holds.
+// Measured (tools/plan-and-verify, 10 s time-out, the hand description's grips; the drawer in its
+// first version, before the counter moved back): planned and held in the lift test, force closure
+// -> lift criterion: compare_free seeds 1-30 21/30 -> 26/30, reference_can 21/30 -> 29/30 (median
+// planning time 0.1 -> 0.4 s: more grasps are scored before one passes); compare_obstacle seeds
+// 1-10 5/10 -> 3/10 (fewer grasps pass within the time-out; all three held); kitchen_drawer_cup
+// seeds 1-10 0/10 either way. Of the 60 force-closure grasps on compare_free and reference_can, 42
+// held; 10 had a lift margin >= 1 and 9 of those held, 17 of the 18 that dropped had a margin < 1
+// (median margin of the held ones 0.36, of the dropped 0.04): the criterion is conservative, and
+// what it accepts holds.
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
