@@ -1,6 +1,7 @@
 # graspsim::planner — model, kinematics, scenes, collision world, grasp analysis, planners.
 add_library(graspsim_planner SHARED
   core/yaml_reader.cpp
+  core/text_file.cpp
   geometry/mesh.cpp
   geometry/shape.cpp
   robot/robot_model.cpp

@@ -8,6 +8,7 @@
 
 #include "collision/collision_world.h"
 #include "core/error.h"
+#include "core/text_file.h"
 #include "core/math.h"
 #include "geometry/mesh.h"
 
@@ -205,10 +206,7 @@ GraspSet graspSetFromJson(const std::string& text, const std::string& where) {
 }
 
 void saveGraspSet(const GraspSet& set, const std::string& path) {
-  std::ofstream f(path);
-  if (!f) throw Error(path, "cannot open for writing");
-  f << graspSetToJson(set);
-  if (!f) throw Error(path, "write failed");
+  writeTextFile(path, graspSetToJson(set));
 }
 
 GraspSet loadGraspSet(const std::string& path) {

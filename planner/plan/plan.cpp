@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/text_file.h"
 
 namespace graspsim {
 
@@ -53,12 +54,30 @@ struct Reader {
     return {j.at(i), where, path + "[" + std::to_string(i) + "]"};
   }
   bool has(const std::string& key) const { return j.is_object() && j.contains(key); }
-  [[noreturn]] void fail(const std::string& what) const { throw Error(where, path + ": " + what); }
+  [[noreturn]] void fail(const std::string& what) const { throw Error(where, path.empty() ? what : path + ": " + what); }
   double number() const {
     if (!j.is_number()) fail("expected a number");
     const double v = j.get<double>();
     if (!std::isfinite(v)) fail("must be finite");
     return v;
+  }
+  /// A seed: a non-negative integer that fits 64 bits, read as an integer (a double would round
+  /// seeds above 2^53).
+  unsigned long long seed() const {
+    if (j.is_number_unsigned()) return j.get<unsigned long long>();
+    if (j.is_number_integer()) fail("must not be negative");
+    if (j.is_number_float()) {
+      const double v = j.get<double>();
+      if (std::isfinite(v) && v >= 0 && v == std::floor(v) && v < 9007199254740992.0) return static_cast<unsigned long long>(v);
+    }
+    fail("expected a non-negative integer");
+  }
+  /// A count: a non-negative integer up to `max` (converting a double beyond the target type is
+  /// undefined, so the range is checked first).
+  long count(double max = 9007199254740992.0) const {
+    const double v = number();
+    if (v < 0 || v != std::floor(v) || v > max) fail("expected a non-negative integer count");
+    return static_cast<long>(v);
   }
   std::string string() const {
     if (!j.is_string()) fail("expected a string");
@@ -140,7 +159,7 @@ PlanStats readStats(const Reader& s) {
     if (s.has(k)) out = s.child(k).number();
   };
   auto count = [&](const char* k, long& out) {
-    if (s.has(k)) out = static_cast<long>(s.child(k).number());
+    if (s.has(k)) out = s.child(k).count();
   };
   num("total_time_s", st.total_time_s);
   num("rrt_time_s", st.rrt_time_s);
@@ -157,7 +176,7 @@ PlanStats readStats(const Reader& s) {
   }
   if (s.has("approach_sphere_counts")) {
     const Reader c = s.child("approach_sphere_counts");
-    for (std::size_t i = 0; i < c.size(); ++i) st.approach_sphere_counts.push_back(static_cast<int>(c.at(i).number()));
+    for (std::size_t i = 0; i < c.size(); ++i) st.approach_sphere_counts.push_back(static_cast<int>(c.at(i).count(2147483647.0)));
   }
   if (s.has("extra")) {
     const Reader e = s.child("extra");
@@ -212,7 +231,8 @@ Plan planFromJson(const std::string& text, const std::string& where) {
   json j;
   try {
     j = json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {
+    // Not only syntax: a number too large for a double (1e400) is nlohmann's out_of_range.
     throw Error(where, std::string("malformed JSON: ") + e.what());
   }
   const Reader r{j, where, ""};
@@ -224,7 +244,7 @@ Plan planFromJson(const std::string& text, const std::string& where) {
   if (p.status != "success" && p.status != "timeout") r.child("status").fail("expected success or timeout");
   p.scene = r.child("scene").string();
   if (r.has("planner")) p.planner = r.child("planner").string();
-  p.seed = static_cast<unsigned long long>(r.child("seed").number());
+  p.seed = r.child("seed").seed();
   if (r.has("options"))
     for (const auto& [k, v] : r.child("options").j.items()) p.options[k] = r.child("options").child(k).number();
   const Reader arms = r.child("arms");
@@ -254,25 +274,18 @@ Plan planFromJson(const std::string& text, const std::string& where) {
     edges("approach_edges", p.search.approach_edges);
     if (s.has("approach_sphere")) {
       p.search.sphere_centre = s.child("approach_sphere").child("centre").vector3();
-      p.search.sphere_subdivisions = static_cast<int>(s.child("approach_sphere").child("subdivisions").number());
+      const Reader sub = s.child("approach_sphere").child("subdivisions");
+      const double level = sub.number();
+      // The sphere has 20 * 4^level faces: a level beyond a few would only cost memory.
+      if (level != std::floor(level) || level < 0 || level > 6) sub.fail("expected an integer in [0, 6]");
+      p.search.sphere_subdivisions = static_cast<int>(level);
     }
   }
   return p;
 }
 
-void savePlan(const Plan& plan, const std::string& path) {
-  std::ofstream out(path);
-  if (!out) throw Error(path, "cannot open for writing");
-  out << planToJson(plan) << '\n';
-  if (!out) throw Error(path, "write failed");
-}
+void savePlan(const Plan& plan, const std::string& path) { writeTextFile(path, planToJson(plan) + "\n"); }
 
-Plan loadPlan(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw Error(path, "cannot open plan file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return planFromJson(ss.str(), path);
-}
+Plan loadPlan(const std::string& path) { return planFromJson(readTextFile(path, "plan file"), path); }
 
 }  // namespace graspsim
