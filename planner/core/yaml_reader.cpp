@@ -3,18 +3,55 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <map>
+#include <set>
 
 #include "core/error.h"
 #include "core/math.h"
 
 namespace graspsim {
 
+namespace {
+
+std::string lineOf(const YAML::Mark& m) { return m.is_null() ? "?" : std::to_string(m.line + 1); }
+
+/// Rejects what yaml-cpp accepts but a reader of the file would not: a key that is not a plain
+/// string (yaml-cpp then throws its own conversion error later), and a key given twice in one
+/// mapping (yaml-cpp keeps the first, other YAML readers the last, so the file means two things).
+/// An alias shares its anchor's node and mark: each collection is visited once, so an alias bomb
+/// costs no more than the text it is written in.
+void checkKeys(const YAML::Node& node, const std::string& file, std::set<int>& visited) {
+  if (!node.IsMap() && !node.IsSequence()) return;
+  const YAML::Mark mark = node.Mark();
+  if (!mark.is_null() && !visited.insert(mark.pos).second) return;
+  if (node.IsSequence()) {
+    for (const auto& child : node) checkKeys(child, file, visited);
+    return;
+  }
+  std::map<std::string, YAML::Mark> seen;
+  for (const auto& kv : node) {
+    if (!kv.first.IsScalar())
+      throw Error(file, "line " + lineOf(kv.first.Mark()) + ": a key must be a plain string, not a list or mapping");
+    const std::string key = kv.first.Scalar();
+    const auto [it, fresh] = seen.emplace(key, kv.first.Mark());
+    if (!fresh)
+      throw Error(file, "line " + lineOf(kv.first.Mark()) + ": duplicate key '" + key + "' (first given at line " +
+                            lineOf(it->second) + ")");
+    checkKeys(kv.second, file, visited);
+  }
+}
+
+}  // namespace
+
 YamlReader YamlReader::load(const std::string& file) {
   std::error_code ec;
+  if (std::filesystem::is_directory(file, ec)) throw Error(file, "is a directory, not a YAML file");
   if (!std::filesystem::is_regular_file(file, ec)) throw Error(file, "file not found");
   try {
     YAML::Node root = YAML::LoadFile(file);
     if (!root.IsMap()) throw Error(file, "expected a YAML mapping at the top level");
+    std::set<int> visited;
+    checkKeys(root, file, visited);
     return YamlReader(root, file, "");
   } catch (const YAML::Exception& e) {
     throw Error(file, "malformed YAML at line " + std::to_string(e.mark.line + 1) + ": " + e.msg);
