@@ -11,6 +11,9 @@
 #include <fstream>
 #include <map>
 #include <mutex>
+#include <set>
+
+#include <Eigen/Eigenvalues>
 #include <sstream>
 
 #include "core/error.h"
@@ -96,6 +99,45 @@ Shape toShape(const urdf::GeometrySharedPtr& g, const std::string& urdf_path, co
   throw Error(urdf_path, where + ": unsupported geometry type");
 }
 
+/// Why a rigid body's inertia tensor is impossible, or "": a real body's principal moments are
+/// positive and each is at most the sum of the other two.
+std::string inertiaProblem(const Eigen::Matrix3d& I) {
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(I);
+  const Eigen::Vector3d m = eig.eigenvalues();  // ascending
+  const double scale = std::max(std::abs(m[2]), 1e-300);
+  if (!(m[0] > 0.0)) return "principal moments must be positive (the tensor is not positive definite)";
+  if (m[2] > m[0] + m[1] + 1e-9 * scale) return "violates the triangle inequality (a principal moment exceeds the sum of the other two)";
+  return "";
+}
+
+/// The joints must form a tree: every link is the child of at most one joint and, walking up
+/// from any link, the root is reached. urdfdom accepts a loop (a -> b -> a) and leaves it to the
+/// caller, whose walk down the tree would never end.
+void checkTree(const urdf::ModelInterface& urdf, const std::string& path) {
+  std::map<std::string, std::string> parent_joint;  // child link -> joint
+  for (const auto& [name, joint] : urdf.joints_) {
+    if (!joint) continue;
+    if (!urdf.getLink(joint->parent_link_name))
+      throw Error(path, "joint '" + name + "': unknown parent link '" + joint->parent_link_name + "'");
+    if (!urdf.getLink(joint->child_link_name))
+      throw Error(path, "joint '" + name + "': unknown child link '" + joint->child_link_name + "'");
+    if (joint->parent_link_name == joint->child_link_name)
+      throw Error(path, "joint '" + name + "': link '" + joint->child_link_name + "' is its own parent");
+    const auto [it, fresh] = parent_joint.emplace(joint->child_link_name, name);
+    if (!fresh)
+      throw Error(path, "link '" + joint->child_link_name + "' is the child of two joints ('" + it->second + "' and '" + name +
+                            "'): the joints form a loop, not a tree");
+  }
+  for (const auto& [child, first] : parent_joint) {
+    std::string link = child;
+    for (std::size_t steps = 0; parent_joint.count(link); ++steps) {
+      if (steps > parent_joint.size())
+        throw Error(path, "joint '" + first + "' is part of a loop: walking up from link '" + child + "' never reaches the root");
+      link = urdf.joints_.at(parent_joint.at(link))->parent_link_name;
+    }
+  }
+}
+
 Eigen::Vector4d materialColour(const urdf::MaterialSharedPtr& m) {
   if (!m) return {0.7, 0.7, 0.7, 1.0};
   return {m->color.r, m->color.g, m->color.b, m->color.a};
@@ -136,6 +178,9 @@ std::string resolveMeshPath(const std::string& reference, const std::string& urd
 }
 
 RobotModel loadUrdf(const std::string& path) {
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) throw Error(path, "is a directory, not a URDF file");
+  if (!fs::exists(path, ec)) throw Error(path, "URDF file not found");
   std::ifstream in(path);
   if (!in) throw Error(path, "cannot open URDF file");
   std::stringstream buffer;
@@ -155,6 +200,7 @@ RobotModel loadUrdf(const std::string& path) {
   }
   if (!urdf) throw Error(path, "malformed URDF" + (parse_error.empty() ? std::string() : " (" + parse_error + ")"));
   if (!urdf->getRoot()) throw Error(path, "URDF has no root link");
+  checkTree(*urdf, path);
 
   RobotModel model;
   model.name = urdf->getName();
@@ -169,10 +215,15 @@ RobotModel loadUrdf(const std::string& path) {
     int parent_link;
   };
   std::vector<Pending> stack{{urdf->getRoot(), nullptr, -1}};
+  std::set<std::string> reached;
   while (!stack.empty()) {
     const Pending item = stack.back();
     stack.pop_back();
     const auto& ulink = item.link;
+    if (!ulink) throw Error(path, "joint '" + item.joint->name + "': unknown child link '" + item.joint->child_link_name + "'");
+    // checkTree rules this out; kept so that a tree walk can never run forever.
+    if (!reached.insert(ulink->name).second)
+      throw Error(path, "joint '" + item.joint->name + "' closes a loop: link '" + ulink->name + "' is reached twice");
     const int li = static_cast<int>(model.links.size());
     Link link;
     link.name = ulink->name;
@@ -207,6 +258,12 @@ RobotModel loadUrdf(const std::string& path) {
             throw Error(path, wj + ".limit: need finite lower <= upper");
         }
         if (uj->limits) {
+          // 0 would read as "not given" and a negative bound means nothing; the simulator and
+          // the retiming divide by these.
+          if (!std::isfinite(uj->limits->velocity) || uj->limits->velocity <= 0.0)
+            throw Error(path, wj + ".limit.velocity: must be a positive finite number");
+          if (!std::isfinite(uj->limits->effort) || uj->limits->effort <= 0.0)
+            throw Error(path, wj + ".limit.effort: must be a positive finite number");
           j.max_velocity = uj->limits->velocity;
           j.max_effort = uj->limits->effort;
         }
@@ -218,13 +275,18 @@ RobotModel loadUrdf(const std::string& path) {
     const std::string where = "link '" + ulink->name + "'";
     if (ulink->inertial) {
       const auto& in = *ulink->inertial;
-      if (!finitePose(in.origin) || !std::isfinite(in.mass) || in.mass < 0.0)
-        throw Error(path, where + ".inertial: mass and origin must be finite, mass >= 0");
+      if (!finitePose(in.origin)) throw Error(path, where + ".inertial.origin: not finite");
+      // A massless link has no <inertial>; a zero mass written out is a mistake the simulator
+      // would only find later.
+      if (!std::isfinite(in.mass) || in.mass <= 0.0)
+        throw Error(path, where + ".inertial.mass: must be a positive finite number (omit <inertial> for a massless link)");
       link.has_inertial = true;
       link.inertial.mass = in.mass;
       link.inertial.X_LI = toIsometry(in.origin);
       link.inertial.inertia << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
       if (!link.inertial.inertia.allFinite()) throw Error(path, where + ".inertial.inertia: not finite");
+      if (const std::string why = inertiaProblem(link.inertial.inertia); !why.empty())
+        throw Error(path, where + ".inertial.inertia: " + why);
     }
     for (std::size_t i = 0; i < ulink->collision_array.size(); ++i) {
       const auto& c = ulink->collision_array[i];
