@@ -24,10 +24,10 @@ IkResult solveIk(MotionValidator& validator, int frame, const Eigen::Isometry3d&
   const RobotModel& model = validator.world().model();
   const Eigen::Isometry3d& X_WR = validator.world().scene().X_WR;
   const JointGroup& group = validator.group();
-  const Eigen::VectorXd lower = group.gather(model.lowerLimits()), upper = group.gather(model.upperLimits());
   IkResult out;
   RobotState state;
   state.q = validator.fullConfiguration(q_seed);
+  const Eigen::VectorXd lower = group.gather(model.samplingLower(state.q)), upper = group.gather(model.samplingUpper(state.q));
   double best_score = INFINITY;
   for (int attempt = 0; attempt < o.max_attempts; ++attempt) {
     ++out.attempts;

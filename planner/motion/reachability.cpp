@@ -113,7 +113,7 @@ ReachabilityMap ReachabilityMap::build(const Robot& robot, const JointGroup& gro
   map.samples_ = o.samples;
   map.makeDirections();
   // Pass 1: sample poses (root frame); pass 2: grid over their bounds, mark the bins.
-  const Eigen::VectorXd lower = group.gather(m.lowerLimits()), upper = group.gather(m.upperLimits());
+  const Eigen::VectorXd lower = group.gather(m.samplingLower(q_full)), upper = group.gather(m.samplingUpper(q_full));
   std::mt19937_64 rng(seed);
   RobotState s;
   s.q = q_full;

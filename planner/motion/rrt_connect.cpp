@@ -7,8 +7,9 @@ namespace graspsim {
 BiRrt::BiRrt(MotionValidator& validator, const Eigen::VectorXd& start, const RrtConnectOptions& options)
     : validator_(validator), o_(options), start_tree_(validator.group().size()), goal_tree_(validator.group().size()) {
   const RobotModel& m = validator.world().model();
-  lower_ = validator.group().gather(m.lowerLimits());
-  upper_ = validator.group().gather(m.upperLimits());
+  const Eigen::VectorXd q_ref = validator.fullConfiguration(start);
+  lower_ = validator.group().gather(m.samplingLower(q_ref));
+  upper_ = validator.group().gather(m.samplingUpper(q_ref));
   start_tree_.add(start, -1, Eigen::Isometry3d::Identity());
 }
 

@@ -40,6 +40,20 @@ Eigen::VectorXd RobotModel::lowerLimits() const {
   return v;
 }
 
+Eigen::VectorXd RobotModel::samplingLower(const Eigen::VectorXd& q_ref) const {
+  Eigen::VectorXd v = lowerLimits();
+  for (int i = 0; i < nq(); ++i)
+    if (joints[q_joints[i]].type == JointType::Continuous) v[i] = q_ref[i] - M_PI;
+  return v;
+}
+
+Eigen::VectorXd RobotModel::samplingUpper(const Eigen::VectorXd& q_ref) const {
+  Eigen::VectorXd v = upperLimits();
+  for (int i = 0; i < nq(); ++i)
+    if (joints[q_joints[i]].type == JointType::Continuous) v[i] = q_ref[i] + M_PI;
+  return v;
+}
+
 Eigen::VectorXd RobotModel::upperLimits() const {
   Eigen::VectorXd v(nq());
   for (int i = 0; i < nq(); ++i) v[i] = joints[q_joints[i]].upper;

@@ -85,6 +85,11 @@ class RobotModel {
   /// Lower and upper limits in q order.
   Eigen::VectorXd lowerLimits() const;
   Eigen::VectorXd upperLimits() const;
+  /// The box that samplers draw configurations from: the joint limits, except that a continuous
+  /// joint (limits -inf, inf, which no distribution can draw from) gets one turn centred on its
+  /// value in q_ref, [q_ref - pi, q_ref + pi].
+  Eigen::VectorXd samplingLower(const Eigen::VectorXd& q_ref) const;
+  Eigen::VectorXd samplingUpper(const Eigen::VectorXd& q_ref) const;
   /// Call after links/joints are filled: builds the name maps and ancestor table.
   void finalize();
 
