@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <map>
 
 #include "core/error.h"
 #include "core/yaml_reader.h"
@@ -149,7 +150,52 @@ HandSpec readHand(Robot& robot, const std::string& name, const YamlReader& h) {
   return hand;
 }
 
+/// True if `link` is `ancestor` or lies below it in the kinematic tree.
+bool isBelow(const RobotModel& m, int link, int ancestor) {
+  for (int l = link; l >= 0; l = m.links[l].parent_joint < 0 ? -1 : m.joints[m.links[l].parent_joint].parent_link)
+    if (l == ancestor) return true;
+  return false;
+}
+
+/// The hand description must agree with the robot's structure, or a plan for one hand would
+/// move another: fingers are joints below the hand's base link, each in one finger only;
+/// preshapes set only the hand's own finger joints; a hand's planning groups hold only joints
+/// that carry the hand (between the root and its base link), so no finger and no other arm.
+void checkHandStructure(const Robot& robot, const HandSpec& hand, const YamlReader& h) {
+  const RobotModel& m = robot.model;
+  const std::string& base = m.links[hand.base_link].name;
+  std::map<int, std::string> finger_of;  // joint -> finger
+  for (std::size_t i = 0; i < hand.fingers.size(); ++i)
+    for (std::size_t k = 0; k < hand.fingers[i].joints.size(); ++k) {
+      const int j = hand.fingers[i].joints[k].joint;
+      const YamlReader field = h["fingers"].at(i)["joints"].at(k)["joint"];
+      if (!isBelow(m, m.joints[j].parent_link, hand.base_link))
+        field.fail("joint '" + m.joints[j].name + "' is not below the hand's base link '" + base + "'");
+      const auto [it, fresh] = finger_of.emplace(j, hand.fingers[i].name);
+      if (!fresh) field.fail("joint '" + m.joints[j].name + "' is already in finger '" + it->second + "'");
+    }
+  for (const auto& p : hand.preshapes)
+    for (const auto& [q, v] : p.values)
+      if (!finger_of.count(m.q_joints[q]))
+        h["preshapes"][p.name][m.joints[m.q_joints[q]].name].fail("not a finger joint of hand '" + hand.name + "'");
+  for (std::size_t g = 0; g < hand.groups.size(); ++g) {
+    const std::string problem = groupMovesHand(robot, robot.groups.at(hand.groups[g]), hand);
+    if (!problem.empty()) h["groups"].at(g).fail(problem);
+  }
+}
+
 }  // namespace
+
+std::string groupMovesHand(const Robot& robot, const JointGroup& group, const HandSpec& hand) {
+  const RobotModel& m = robot.model;
+  for (int q : group.q_indices) {
+    const int j = m.q_joints[q];
+    if (!m.isAncestorJoint(j, hand.base_link))
+      return "group '" + group.name + "': joint '" + m.joints[j].name + "' does not carry hand '" + hand.name +
+             "' (only joints between the robot's root and the hand's base link may)";
+  }
+  return "";
+}
 
 std::shared_ptr<const Robot> loadRobot(const std::string& urdf_path, const std::string& hands_path) {
   auto robot = std::make_shared<Robot>();
@@ -182,7 +228,19 @@ std::shared_ptr<const Robot> loadRobot(const std::string& urdf_path, const std::
   }
   if (root.has("hands")) {
     const YamlReader hands = root["hands"];
-    for (const auto& hname : hands.keys()) robot->hands.push_back(readHand(*robot, hname, hands[hname]));
+    for (const auto& hname : hands.keys()) {
+      robot->hands.push_back(readHand(*robot, hname, hands[hname]));
+      checkHandStructure(*robot, robot->hands.back(), hands[hname]);
+    }
+    // One joint, one finger: a joint claimed by two hands would be closed by both.
+    std::map<int, std::string> hand_of;
+    for (const auto& h : robot->hands)
+      for (const auto& f : h.fingers)
+        for (const auto& fj : f.joints) {
+          const auto [it, fresh] = hand_of.emplace(fj.joint, h.name);
+          if (!fresh && it->second != h.name)
+            hands[h.name]["fingers"].fail("joint '" + m.joints[fj.joint].name + "' is also a finger joint of hand '" + it->second + "'");
+        }
     // A finger link that the palm does not stop may overlap the palm: the same rule for
     // closing and for every later check.
     for (const auto& h : robot->hands)

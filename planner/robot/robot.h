@@ -80,6 +80,10 @@ class Robot {
   std::set<std::pair<int, int>> allowed_;
 };
 
+/// Why `group` cannot move `hand` ("" if it can): a joint of the group that is not between the
+/// robot's root and the hand's base link (another arm's joint, a finger joint).
+std::string groupMovesHand(const Robot& robot, const JointGroup& group, const HandSpec& hand);
+
 /// Loads the URDF and the hand description. Throws Error naming the file and field.
 std::shared_ptr<const Robot> loadRobot(const std::string& urdf_path, const std::string& hands_path);
 

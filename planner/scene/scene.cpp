@@ -216,6 +216,14 @@ std::shared_ptr<const Scene> loadScene(const std::string& path) {
   obj.friction = o["friction"].number();
   if (obj.friction < 0.0) o["friction"].fail("must be >= 0");
   obj.com_O = o.has("com") ? o["com"].vector3() : obj.sim_mesh->solidCentroid();
+  if (o.has("com")) {
+    // The centre of mass of a solid lies inside its convex hull, so inside its bounding box; a
+    // margin of a tenth of the box's size absorbs a hand-measured value.
+    const Eigen::AlignedBox3d box = obj.sim_mesh->bounds();
+    const double margin = 0.1 * box.diagonal().norm();
+    if (((obj.com_O - box.min()).array() < -margin).any() || ((obj.com_O - box.max()).array() > margin).any())
+      o["com"].fail("lies outside the object's mesh (a centre of mass lies within the object's extent)");
+  }
 
   // Task.
   const YamlReader t = root["task"];
@@ -225,6 +233,8 @@ std::shared_ptr<const Scene> loadScene(const std::string& path) {
   for (std::size_t i = 0; i < scene->task.hands.size(); ++i) {
     if (!scene->robot->findHand(scene->task.hands[i]))
       t["hands"].at(i).fail("the robot has no hand '" + scene->task.hands[i] + "'");
+    if (i > 0 && scene->task.hands[i] == scene->task.hands[0])
+      t["hands"].at(i).fail("hand '" + scene->task.hands[i] + "' is listed twice (a two-hand task needs two different hands)");
   }
   if (t.has("groups")) {
     const YamlReader g = t["groups"];
@@ -232,11 +242,17 @@ std::shared_ptr<const Scene> loadScene(const std::string& path) {
       const std::string group = g[hand].string();
       if (!scene->robot->findHand(hand)) g[hand].fail("unknown hand '" + hand + "'");
       if (!scene->robot->groups.count(group)) g[hand].fail("unknown group '" + group + "'");
+      const std::string problem =
+          groupMovesHand(*scene->robot, scene->robot->groups.at(group), *scene->robot->findHand(hand));
+      if (!problem.empty()) g[hand].fail(problem);
       scene->task.groups[hand] = group;
     }
   }
   scene->task.lift_height = t["lift_height"].number();
-  if (scene->task.lift_height < 0.0) t["lift_height"].fail("must be >= 0");
+  // The verdict compares the rise with a fraction of the lift height: at 0 any noise decides it.
+  // Capped so that the lift stays a lift, not a trajectory through the room.
+  if (scene->task.lift_height <= 0.0 || scene->task.lift_height > 1.0)
+    t["lift_height"].fail("must lie in (0, 1] m");
   if (t.has("support")) {
     scene->task.support = t["support"].string();
     if (scene->findBody(scene->task.support) < 0) t["support"].fail("no body named '" + scene->task.support + "'");
