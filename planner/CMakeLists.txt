@@ -11,6 +11,7 @@ add_library(graspsim_planner SHARED
   scene/scene.cpp
   collision/collision_world.cpp
   plan/plan.cpp
+  plan/plan_check.cpp
   motion/tree.cpp
   grasp/approach_sphere.cpp
   grasp/wrench_space.cpp

@@ -17,8 +17,6 @@ namespace graspsim {
 
 namespace {
 
-std::string stemOf(const std::string& path) { return std::filesystem::path(path).stem().string(); }
-
 std::string fmt(double v) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.4g", v);
@@ -42,71 +40,6 @@ struct FingerCommand {
 };
 
 }  // namespace
-
-void validatePlanForScene(const Scene& scene, const Plan& plan, const std::string& where) {
-  if (plan.status != "success")
-    throw Error(where, "status: the plan is '" + plan.status + "', there is no grasp to simulate");
-  if (!plan.scene.empty()) {
-    const std::string ps = stemOf(plan.scene);
-    if (ps != scene.name && ps != stemOf(scene.source))
-      throw Error(where, "scene: the plan is for '" + plan.scene + "', not for scene '" + scene.name + "'");
-  }
-  if (plan.arms.empty()) throw Error(where, "arms: no arm to replay");
-  const Robot& robot = *scene.robot;
-  const RobotModel& model = robot.model;
-  const Eigen::VectorXd lower = model.lowerLimits(), upper = model.upperLimits();
-  constexpr double kLimitTol = 1e-6, kStartTol = 1e-3;
-  for (std::size_t i = 0; i < plan.arms.size(); ++i) {
-    const PlanArm& arm = plan.arms[i];
-    const std::string field = "arms[" + std::to_string(i) + "]";
-    const HandSpec* hand = robot.findHand(arm.hand);
-    if (!hand) throw Error(where, field + ".hand: the robot has no hand '" + arm.hand + "'");
-    if (std::find(scene.task.hands.begin(), scene.task.hands.end(), arm.hand) == scene.task.hands.end())
-      throw Error(where, field + ".hand: scene '" + scene.name + "' does not use hand '" + arm.hand + "'");
-    const JointGroup group = makeJointGroup(model, arm.group.empty() ? "plan" : arm.group, arm.joint_names,
-                                            where + ": " + field + ".joint_names");
-    if (arm.pruned_path.empty()) throw Error(where, field + ".pruned_path: empty");
-    for (std::size_t k = 0; k < arm.pruned_path.size(); ++k) {
-      const Eigen::VectorXd& w = arm.pruned_path[k];
-      const std::string wf = field + ".pruned_path[" + std::to_string(k) + "]";
-      if (w.size() != group.size())
-        throw Error(where, wf + ": expected " + std::to_string(group.size()) + " values (one per joint name), got " +
-                               std::to_string(w.size()));
-      for (int c = 0; c < group.size(); ++c) {
-        const int q = group.q_indices[c];
-        if (!std::isfinite(w[c])) throw Error(where, wf + ": not a finite number for " + arm.joint_names[c]);
-        if (w[c] < lower[q] - kLimitTol || w[c] > upper[q] + kLimitTol)
-          throw Error(where, wf + ": " + arm.joint_names[c] + " = " + fmt(w[c]) + " is outside its limits [" + fmt(lower[q]) +
-                                 ", " + fmt(upper[q]) + "]");
-        if (k == 0 && std::abs(w[c] - scene.q_start[q]) > kStartTol)
-          throw Error(where, wf + ": does not start at the scene's start configuration (" + arm.joint_names[c] + " = " +
-                                 fmt(w[c]) + ", scene start " + fmt(scene.q_start[q]) + ")");
-      }
-    }
-    const auto fingers = hand->fingerQIndices();
-    const auto& values = fingerValuesOf(plan, i);
-    if (values.empty()) throw Error(where, field + ".grasp.hand_joint_values: empty (no closed finger values)");
-    for (const auto& [name, v] : values) {
-      const int j = model.findJoint(name);
-      if (j < 0) throw Error(where, field + ".grasp.hand_joint_values: unknown joint '" + name + "'");
-      const int q = model.joints[j].q_index;
-      // In a bimanual plan's combined grasp the other hand's fingers appear too: skip them.
-      if (std::find(fingers.begin(), fingers.end(), q) == fingers.end()) {
-        bool other_hand = false;
-        for (const auto& a : plan.arms)
-          if (const HandSpec* h = robot.findHand(a.hand); h && h != hand) {
-            const auto f = h->fingerQIndices();
-            other_hand = other_hand || std::find(f.begin(), f.end(), q) != f.end();
-          }
-        if (!other_hand)
-          throw Error(where, field + ".grasp.hand_joint_values: '" + name + "' is not a finger joint of hand '" + arm.hand + "'");
-        continue;
-      }
-      if (!std::isfinite(v) || v < lower[q] - kLimitTol || v > upper[q] + kLimitTol)
-        throw Error(where, field + ".grasp.hand_joint_values: " + name + " = " + fmt(v) + " is outside its limits");
-    }
-  }
-}
 
 LiftVerdict runLiftTest(const Scene& scene, const Plan& plan, const LiftTestOptions& opt, const std::string& where) {
   const auto wall_start = std::chrono::steady_clock::now();

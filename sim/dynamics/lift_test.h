@@ -56,6 +56,7 @@
 
 #include "dynamics/simulation.h"
 #include "plan/plan.h"
+#include "plan/plan_check.h"  // validatePlanForScene, which runLiftTest calls first
 #include "scene/scene.h"
 
 namespace graspsim {
@@ -140,12 +141,6 @@ struct LiftVerdict {
   Eigen::Isometry3d final_object_pose = Eigen::Isometry3d::Identity();
   std::vector<LiftFrame> frames;
 };
-
-/// Checks that a plan can be replayed in this scene; throws Error naming `where` (the plan
-/// file) and the field: a plan for another scene, status not "success", unknown hands or
-/// joints, waypoints of the wrong width or outside the limits, a path that does not start at
-/// the scene's start configuration, finger values for joints that are not fingers of the hand.
-void validatePlanForScene(const Scene& scene, const Plan& plan, const std::string& where);
 
 /// Runs the lift test (validates first, so it throws Error on bad input like the above).
 LiftVerdict runLiftTest(const Scene& scene, const Plan& plan, const LiftTestOptions& options = {},

@@ -14,6 +14,7 @@
 #include "commands.h"
 #include "core/error.h"
 #include "plan/plan.h"
+#include "plan/plan_check.h"
 #include "render/camera.h"
 #include "render/plan_overlays.h"
 #include "render/renderer.h"
@@ -87,12 +88,17 @@ int runRender(const RenderCmdOptions& o) {
   if (o.samples < 0 || o.samples > 16) throw Error("--samples", "expected 0-16, got " + std::to_string(o.samples));
   const std::filesystem::path out(o.out);
   const std::filesystem::path dir = out.has_parent_path() ? out.parent_path() : std::filesystem::path(".");
-  if (!std::filesystem::is_directory(dir)) throw Error(o.out, "cannot write: directory '" + dir.string() + "' does not exist");
+  std::error_code ec;
+  if (!std::filesystem::is_directory(dir, ec)) throw Error(o.out, "cannot write: directory '" + dir.string() + "' does not exist");
 
   // Scene, plan, camera, configuration and overlays.
   const auto scene = loadScene(o.scene);
   Plan plan;
-  if (!o.plan.empty()) plan = loadPlan(o.plan);
+  if (!o.plan.empty()) {
+    plan = loadPlan(o.plan);
+    // Any status: a timeout plan's search can still be drawn.
+    checkPlanForScene(*scene, plan, o.plan, PlanRequirement::AnyStatus);
+  }
   const Camera cam = chooseCamera(*scene, o);
   const Eigen::VectorXd q = render::planConfiguration(*scene, plan, state, o.plan);
   const render::Overlays extra = render::planOverlays(*scene, plan, overlays, o.plan);

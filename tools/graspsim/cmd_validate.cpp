@@ -14,6 +14,7 @@
 #include "grasp/hand_closing.h"
 #include "motion/motion_validator.h"
 #include "plan/plan.h"
+#include "plan/plan_check.h"
 #include "plan_checks.h"
 #include "plan_scene_match.h"
 #include "scene/scene.h"
@@ -32,6 +33,9 @@ struct ValidateOptions {
 std::vector<std::string> planProblems(const std::shared_ptr<const Scene>& scene_ptr, const Plan& plan, double resolution,
                                       const std::string& plan_file) {
   const Scene& scene = *scene_ptr;
+  // Whether the plan fits the scene at all is bad input (exit 2), the same check the lift test
+  // makes; a timeout plan is still read, so that its status is reported as the problem.
+  checkPlanForScene(scene, plan, plan_file, plan.success() ? PlanRequirement::Success : PlanRequirement::AnyStatus);
   std::vector<std::string> problems;
   CollisionWorld world(scene_ptr);
   const CollisionReport start = world.check(scene.q_start);
@@ -39,9 +43,6 @@ std::vector<std::string> planProblems(const std::shared_ptr<const Scene>& scene_
   if (!plan.success()) problems.push_back("plan status is '" + plan.status + "'");
   for (const PlanArm& arm : plan.arms) {
     const MatchedArm matched = matchArm(scene, arm, plan_file);
-    // The arm's start must be the scene's start.
-    if (!arm.pruned_path.empty() && (arm.pruned_path.front() - matched.group.gather(scene.q_start)).cwiseAbs().maxCoeff() > 1e-9)
-      problems.push_back(arm.hand + " arm: the pruned path does not start at the scene's start configuration");
     // Waypoints and edges with the hand open as planned: the start with its preshape.
     Eigen::VectorXd q_open = scene.q_start;
     applyPreshape(*matched.hand, plannedPreshape(*matched.hand, arm), q_open);
@@ -72,7 +73,8 @@ std::vector<std::string> planProblems(const std::shared_ptr<const Scene>& scene_
 namespace {
 
 int runValidate(const ValidateOptions& o) {
-  if (!(o.resolution > 0.0)) throw Error("--resolution", "must be positive");
+  // Below 0.1 mm the edge checks multiply without finding more (and 1e-300 would never end).
+  requireInRange("--resolution", o.resolution, 1e-4, 1.0);
   const auto scene = loadScene(o.scene);
   const Plan plan = loadPlan(o.plan);
   const std::vector<std::string> problems = planProblems(scene, plan, o.resolution, o.plan);
