@@ -2,7 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstdio>
 #include <cstdlib>
+#include <fstream>
 #include <filesystem>
 #include <sstream>
 
@@ -15,6 +18,56 @@ void requireOutputDirectory(const std::string& file) {
   const auto dir = std::filesystem::absolute(file).parent_path();
   std::error_code ec;
   if (!std::filesystem::is_directory(dir, ec)) throw Error(file, "the directory " + dir.string() + " does not exist");
+}
+
+void requireSeconds(const std::string& option, double value, double max) {
+  if (!std::isfinite(value) || value < 0.0 || value > max) {
+    std::ostringstream m;
+    m << "must be a finite number of seconds in [0, " << max << "]";
+    throw Error(option, m.str());
+  }
+}
+
+void requireInRange(const std::string& option, double value, double lo, double hi) {
+  if (!std::isfinite(value) || value < lo || value > hi) {
+    std::ostringstream m;
+    m << "must be a finite number in [" << lo << ", " << hi << "]";
+    throw Error(option, m.str());
+  }
+}
+
+void makeOutputDirectory(const std::string& option, const std::string& dir) {
+  namespace fs = std::filesystem;
+  if (dir.empty()) throw Error(option, "empty directory name");
+  std::error_code ec;
+  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec)) throw Error(option, "'" + dir + "' exists and is not a directory");
+  fs::create_directories(dir, ec);
+  if (ec) throw Error(option, "cannot create the directory '" + dir + "': " + ec.message());
+  // create_directories succeeds on an existing directory we cannot write into.
+  const fs::path probe = fs::path(dir) / ".graspsim-write-test";
+  {
+    std::ofstream f(probe);
+    if (!f) throw Error(option, "cannot write into the directory '" + dir + "'");
+  }
+  fs::remove(probe, ec);
+}
+
+std::string contentId(const std::string& bytes) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (const unsigned char c : bytes) {
+    h ^= c;
+    h *= 1099511628211ull;
+  }
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+  return buf;
+}
+
+std::string verdictWithPlan(const std::string& verdict_json, const std::string& plan_file, const std::string& plan_text,
+                            const std::string& scene, unsigned long long seed) {
+  nlohmann::ordered_json v = nlohmann::ordered_json::parse(verdict_json);
+  v["plan"] = {{"file", plan_file}, {"id", contentId(plan_text)}, {"scene", scene}, {"seed", seed}};
+  return v.dump(1) + "\n";
 }
 
 double median(std::vector<double> v) {

@@ -21,6 +21,27 @@ nlohmann::json poseToJson(const Eigen::Isometry3d& X);  ///< position, quaternio
 /// (checked before long work, so that nothing computed is lost).
 void requireOutputDirectory(const std::string& file);
 
+/// Time budgets and durations are bounded: a finite number of seconds in [0, max] (1e9 s would
+/// run until killed, inf or NaN would turn into nonsense counts). Throws Error naming `option`.
+inline constexpr double kMaxPlanningSeconds = 86400.0;  ///< one day
+inline constexpr double kMaxSimulatedSeconds = 600.0;   ///< ten minutes of simulated time
+void requireSeconds(const std::string& option, double value, double max);
+/// A finite number in [lo, hi]; throws Error naming `option`.
+void requireInRange(const std::string& option, double value, double lo, double hi);
+
+/// Creates an output directory (and its parents); throws Error naming `option` and the path
+/// when it cannot (a file in the way, no permission, an empty name), before any long work.
+void makeOutputDirectory(const std::string& option, const std::string& dir);
+
+/// A short content id of a file's bytes (64-bit FNV-1a, 16 hex digits): a verdict records
+/// which plan it judged.
+std::string contentId(const std::string& bytes);
+
+/// A verdict's JSON text (verdictToJson) with a "plan" record added: the plan file, its content
+/// id, scene and seed, so that a verdict read later says which plan it judged.
+std::string verdictWithPlan(const std::string& verdict_json, const std::string& plan_file, const std::string& plan_text,
+                            const std::string& scene, unsigned long long seed);
+
 /// The median of v (NaN when empty).
 double median(std::vector<double> v);
 

@@ -5,15 +5,17 @@
 // (of the search alone when no grasp was found).
 // Exit 0 when a valid plan's grasp held, 1 otherwise (no plan, invalid, dropped).
 
+#include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <memory>
 
 #include "bimanual_cli.h"
 #include "commands.h"
+#include "cli_util.h"
 #include "core/error.h"
+#include "core/text_file.h"
 #include "dynamics/lift_test.h"
 #include "plan_checks.h"
 #include "planners/grasp_rrt.h"
@@ -51,15 +53,24 @@ void writeSummary(const Scene& scene, const Plan& plan, const RunOptions& o, con
 }
 
 int runRun(const RunOptions& o) {
-  if (!(o.timeout >= 0.0)) throw Error("--timeout", "must be >= 0 (0: none)");
+  requireSeconds("--timeout", o.timeout, kMaxPlanningSeconds);
   if (o.iterations < 0) throw Error("--iterations", "must be >= 0 (0: unlimited)");
   if (o.timeout == 0.0 && o.iterations == 0) throw Error("--timeout", "0 needs an --iterations budget");
-  if (!(o.min_quality >= 0.0)) throw Error("--min-quality", "must be >= 0");
+  if (!(o.min_quality >= 0.0) || !std::isfinite(o.min_quality)) throw Error("--min-quality", "must be a finite number >= 0");
   checkFrameOutput(o.frames);
   const auto scene = loadScene(o.scene);
-  std::filesystem::create_directories(o.out);
+  // Outputs can be written before the long work starts, and nothing an earlier run left in
+  // them can be mistaken for this run's: a failed run leaves no older verdict beside its plan.
+  makeOutputDirectory("--out", o.out);
   const std::string plan_file = (std::filesystem::path(o.out) / "plan.json").string();
   const std::string verdict_file = (std::filesystem::path(o.out) / "verdict.json").string();
+  removeStaleFile(plan_file);
+  removeStaleFile(verdict_file);
+  if (!o.summary.empty()) {
+    requireOutputDirectory(o.summary);
+    removeStaleFile(o.summary);
+  }
+  if (!o.frames.dir.empty()) prepareFrameDirectory(o.frames);
 
   GraspRrtOptions rrt;
   rrt.timeout_s = o.timeout;
@@ -68,7 +79,8 @@ int runRun(const RunOptions& o) {
   const bool bimanual = useBimanualPlanner("grasp-rrt", *scene, "");
   rrt.record_search = !bimanual;  // the bimanual planner records no search
   const Plan plan = bimanual ? planBimanual(scene, rrt, {}, o.seed) : planGraspRrt(scene, rrt, o.seed);
-  savePlan(plan, plan_file);
+  const std::string plan_text = planToJson(plan) + "\n";
+  writeTextFile(plan_file, plan_text);
   std::cout << std::fixed << std::setprecision(3) << "plan: " << plan.status << " in " << plan.stats.total_time_s << " s -> "
             << plan_file << '\n';
   if (!o.summary.empty()) writeSummary(*scene, plan, o, plan_file);
@@ -81,9 +93,7 @@ int runRun(const RunOptions& o) {
   LiftTestOptions lift;
   if (!o.frames.dir.empty()) lift.record_interval = 1.0 / o.frames.fps;
   const LiftVerdict v = runLiftTest(*scene, plan, lift, plan_file);
-  std::ofstream f(verdict_file);
-  if (!f) throw Error(verdict_file, "cannot open for writing");
-  f << verdictToJson(v) << '\n';
+  writeTextFile(verdict_file, verdictWithPlan(verdictToJson(v), plan_file, plan_text, plan.scene, plan.seed));
   std::cout << "simulate: " << (v.held ? "HELD" : "DROPPED") << " (" << v.reason << ", rise " << v.rise_m << " m, slip " << v.slip_m
             << " m) -> " << verdict_file << '\n';
   std::cout.flush();  // the frame writer reports on stderr: keep the lines in order when piped

@@ -5,7 +5,6 @@
 
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <memory>
 
@@ -13,6 +12,7 @@
 #include "commands.h"
 #include "replay_frames.h"
 #include "core/error.h"
+#include "core/text_file.h"
 #include "dynamics/lift_test.h"
 #include "plan/plan.h"
 #include "scene/scene.h"
@@ -32,28 +32,32 @@ struct SimulateOptions {
 
 int runSimulate(const SimulateOptions& o) {
   if (!(o.grip_effort >= 0.0)) throw Error("--grip-effort", "must not be negative");
-  if (!(o.hold_time >= 0.0)) throw Error("--hold", "must not be negative");
+  requireSeconds("--hold", o.hold_time, kMaxSimulatedSeconds);
+  checkFrameOutput(o.frames);
   const auto scene = loadScene(o.scene);
-  const Plan plan = loadPlan(o.plan);
+  const std::string plan_text = readTextFile(o.plan, "plan file");
+  const Plan plan = planFromJson(plan_text, o.plan);
+  // Outputs are checked (and what an earlier run left there removed) before the simulation.
+  std::filesystem::path verdict_file, replay_file;
+  if (!o.out.empty()) {
+    makeOutputDirectory("--out", o.out);
+    verdict_file = std::filesystem::path(o.out) / "verdict.json";
+    replay_file = std::filesystem::path(o.out) / "replay.json";
+    removeStaleFile(verdict_file.string());
+    removeStaleFile(replay_file.string());
+  }
+  if (!o.frames.dir.empty()) prepareFrameDirectory(o.frames);
   LiftTestOptions lo;
   lo.shake = o.shake;
   lo.grip_effort = o.grip_effort;
   lo.hold_time = o.hold_time;
   lo.preshape = o.preshape;
-  checkFrameOutput(o.frames);
   lo.record_interval = !o.frames.dir.empty() ? 1.0 / o.frames.fps : (o.out.empty() ? 0.0 : o.record_interval);
   const LiftVerdict v = runLiftTest(*scene, plan, lo, o.plan);
 
   if (!o.out.empty()) {
-    std::filesystem::create_directories(o.out);
-    const auto path = std::filesystem::path(o.out) / "verdict.json";
-    std::ofstream f(path);
-    if (!f) throw Error(path.string(), "cannot open for writing");
-    f << verdictToJson(v) << '\n';
-    const auto frames = std::filesystem::path(o.out) / "replay.json";
-    std::ofstream g(frames);
-    if (!g) throw Error(frames.string(), "cannot open for writing");
-    g << verdictToJson(v, true) << '\n';
+    writeTextFile(verdict_file.string(), verdictWithPlan(verdictToJson(v), o.plan, plan_text, plan.scene, plan.seed));
+    writeTextFile(replay_file.string(), verdictWithPlan(verdictToJson(v, true), o.plan, plan_text, plan.scene, plan.seed));
   }
   if (!o.frames.dir.empty()) writeReplayFrames(*scene, v, o.frames, "simulate");
   if (o.json) {
@@ -80,7 +84,7 @@ void addSimulateCommand(CLI::App& root, int& exit_code) {
   sub->add_option("--grip-effort,--grip-torque", o->grip_effort,
                   "Finger motor effort, N m (revolute) or N (prismatic), capped at the URDF effort; "
                   "default: a quarter of each finger joint's URDF effort");
-  sub->add_option("--hold", o->hold_time, "Hold time in s")->capture_default_str();
+  sub->add_option("--hold", o->hold_time, "Hold time in s, at most " + std::to_string(static_cast<int>(kMaxSimulatedSeconds)))->capture_default_str();
   sub->add_option("--preshape", o->preshape, "Hand preshape during the approach (default: the plan's, else the hand's first)");
   addFrameOptions(*sub, o->frames);
   sub->callback([o, &exit_code] { exit_code = runSimulate(*o); });

@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include "cli_util.h"
 #include "core/error.h"
 #include "render/draw_list.h"
 #include "render/image.h"
@@ -29,9 +30,20 @@ void checkFrameOutput(const FrameOutput& f) {
   if (!f.video.empty() && f.dir.empty()) throw Error("--video", "needs --frames DIR for the images");
 }
 
+void prepareFrameDirectory(const FrameOutput& f) {
+  namespace fs = std::filesystem;
+  makeOutputDirectory("--frames", f.dir);
+  std::error_code ec;
+  for (fs::directory_iterator it(f.dir, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    if (name.rfind("frame_", 0) == 0 && it->path().extension() == ".png") fs::remove(it->path(), ec);
+  }
+  if (ec) throw Error("--frames", "cannot clear the old frames in '" + f.dir + "': " + ec.message());
+}
+
 void writeReplayFrames(const Scene& scene, const LiftVerdict& v, const FrameOutput& f, const std::string& command) {
   const Camera& cam = requireCamera(scene, f.camera);
-  std::filesystem::create_directories(f.dir);
+  prepareFrameDirectory(f);
   render::Renderer renderer;
   render::SceneStyle style;
   style.use_sim_mesh = true;  // the solid the simulator moves

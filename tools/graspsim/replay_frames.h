@@ -23,6 +23,9 @@ void addFrameOptions(CLI::App& sub, FrameOutput& f);
 const Camera& requireCamera(const Scene& scene, const std::string& name);
 /// Throws Error naming the option for a bad fps or a video without frames.
 void checkFrameOutput(const FrameOutput& f);
+/// Creates the frame directory (Error naming --frames if it cannot be) and removes the
+/// frame_*.png an earlier run left there, so that a shorter replay is not followed by stale frames.
+void prepareFrameDirectory(const FrameOutput& f);
 /// Renders verdict.frames (recorded with record_interval = 1 / fps). `command` names the
 /// subcommand in messages.
 void writeReplayFrames(const Scene& scene, const LiftVerdict& verdict, const FrameOutput& f, const std::string& command);
