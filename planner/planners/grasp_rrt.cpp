@@ -181,7 +181,9 @@ struct GraspRrt::Impl {
     std::mt19937_64 prune_rng(rng_());
     auto pruned = prunePathVerified(path, edgeValidator(*validator_), edgeValidator(*solution_validator_), prune_rng,
                                     o_.pruning);
-    if (!pruned) throw Error("Grasp-RRT", "an accepted path fails its own solution check");  // a bug, not bad input
+    // A broken invariant, not bad input: std::logic_error, which the command line reports as an
+    // internal error (exit 3).
+    if (!pruned) throw std::logic_error("Grasp-RRT: an accepted path fails its own solution check");
     return *pruned;
   }
 

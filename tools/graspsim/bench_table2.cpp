@@ -52,6 +52,7 @@ double extra(const Plan& p, const char* key) {
 
 int runTable2Suite(const Table2Options& o) {
   if (o.runs < 1) throw Error("--runs", "must be at least 1");
+  requireSeconds("--timeout", o.timeout, kMaxPlanningSeconds);
   if (!(o.timeout > 0.0)) throw Error("--timeout", "must be positive");
   const std::vector<std::pair<std::string, int>> cases = {{"compare_free", 50}, {"compare_obstacle", 200}};
   const std::vector<std::string> planners = {"rrt", "ik-rrt", "grasp-rrt"};

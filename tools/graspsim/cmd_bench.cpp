@@ -69,6 +69,7 @@ int runBench(const BenchOptions& o) {
   if (!o.ompl_log.empty()) throw Error("--ompl-log", "only with --suite table2");
   if (o.collision_sets != "full") throw Error("--collision-sets", "only with --suite table2");
   if (o.runs < 1) throw Error("--runs", "must be at least 1");
+  requireSeconds("--timeout", o.timeout, kMaxPlanningSeconds);
   if (!(o.timeout > 0.0)) throw Error("--timeout", "must be positive");
   if (!(o.min_quality >= 0.0)) throw Error("--min-quality", "must be >= 0");
   const auto scene = loadScene(resolveScene(o.scene));

@@ -28,7 +28,7 @@ struct GraspsOptions {
 int runGrasps(const GraspsOptions& o) {
   if (o.planner.count < 1) throw Error("--count", "must be at least 1");
   if (o.planner.max_trials < 0) throw Error("--trials", "must be >= 0 (0: 200 per grasp wanted)");
-  if (!(o.planner.timeout_s >= 0.0)) throw Error("--timeout", "must be >= 0 (0: none)");
+  requireSeconds("--timeout", o.planner.timeout_s, kMaxPlanningSeconds);
   if (!(o.planner.evaluation.min_quality >= 0.0)) throw Error("--min-quality", "must be >= 0");
   requireOutputDirectory(o.out);
   const auto scene = loadScene(o.scene);

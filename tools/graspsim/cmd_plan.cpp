@@ -34,15 +34,17 @@ void validate(const PlanOptions& o) {
   auto positive = [](double v, const char* name) {
     if (!(v > 0.0) || !std::isfinite(v)) throw Error(name, "must be a positive number");
   };
-  if (!(o.rrt.timeout_s >= 0.0) || !std::isfinite(o.rrt.timeout_s)) throw Error("--timeout", "must be >= 0 (0: none)");
+  requireSeconds("--timeout", o.rrt.timeout_s, kMaxPlanningSeconds);
+  requireSeconds("--anytime", o.rrt.anytime_s, kMaxPlanningSeconds);
   if (o.rrt.max_iterations < 0) throw Error("--iterations", "must be >= 0 (0: unlimited)");
   if (o.rrt.timeout_s == 0.0 && o.rrt.max_iterations == 0 && o.rrt.anytime_s == 0.0)
     throw Error("--timeout", "give a time-out or an iteration budget: an unbounded search may never end");
-  if (!(o.rrt.anytime_s >= 0.0)) throw Error("--anytime", "must be >= 0");
-  if (!(o.rrt.evaluation.min_quality >= 0.0)) throw Error("--min-quality", "must be >= 0");
+  if (!(o.rrt.evaluation.min_quality >= 0.0) || !std::isfinite(o.rrt.evaluation.min_quality))
+    throw Error("--min-quality", "must be a finite number >= 0");
   if (o.rrt.grasp_probability <= 0.0 || o.rrt.grasp_probability > 1.0) throw Error("--grasp-probability", "must lie in (0, 1]");
   if (o.rrt.evaluation.min_contacts < 2) throw Error("--min-contacts", "must be at least 2");
   positive(o.rrt.edge_resolution_m, "--edge-resolution");
+  requireInRange("--edge-resolution", o.rrt.edge_resolution_m, 1e-4, 1.0);
   if (o.planner != "grasp-rrt" && o.planner != "bimanual" && !isBaselinePlanner(o.planner))
     throw Error("--planner", "unknown planner '" + o.planner + "' (available: grasp-rrt, bimanual, rrt, ik-rrt)");
   validateBaselineArgs(o.baseline);

@@ -3,6 +3,7 @@
 
 #include <CLI/CLI.hpp>
 #include <exception>
+#include <filesystem>
 #include <iostream>
 
 #include "commands.h"
@@ -39,6 +40,11 @@ int main(int argc, char** argv) {
     return 2;
   } catch (const graspsim::Error& e) {
     std::cerr << "graspsim: " << e.what() << '\n';
+    return 2;
+  } catch (const std::filesystem::filesystem_error& e) {
+    // A path the user gave that cannot be read or written is bad input, not a bug; commands
+    // check their outputs up front, this names the path for any that slips through.
+    std::cerr << "graspsim: " << e.path1().string() << ": " << e.code().message() << '\n';
     return 2;
   } catch (const std::exception& e) {
     std::cerr << "graspsim: internal error: " << e.what() << '\n';
