@@ -23,6 +23,8 @@ graspsim_add_gtest(unit_tests unit
   unit/grasp_rrt_test.cpp
   unit/wrench_space_test.cpp
   unit/baselines_test.cpp
+  unit/fuzz_test.cpp
+  unit/input_test.cpp
 )
 # The bimanual planner (label bimanual). It needs only the planner library, so that
 # tools/test-tsan can build it alone under ThreadSanitizer.
@@ -45,6 +47,8 @@ graspsim_add_gtest(physics_tests physics
 )
 # bullet_parts_test.cpp checks the simulator's Bullet subclasses against Bullet's own classes.
 target_link_libraries(physics_tests PRIVATE PkgConfig::BULLET64)
+# The fuzz pass mutates plan files as JSON.
+target_link_libraries(unit_tests PRIVATE nlohmann_json::nlohmann_json)
 # Writes the hand-made bimanual plan in tests/physics/data (run by hand; not a test).
 add_executable(make_bimanual_plan physics/make_bimanual_plan.cpp)
 target_link_libraries(make_bimanual_plan PRIVATE graspsim::planner graspsim::sim GTest::gtest)

@@ -7,6 +7,11 @@
 #include <unistd.h>
 
 #include <array>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <functional>
+#include <random>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -14,6 +19,7 @@
 #include <sstream>
 #include <string>
 
+#include "../fuzz_mutations.h"
 #include "cli_helpers.h"
 
 namespace {
@@ -182,6 +188,24 @@ TEST(Cli, RunWritesPlanVerdictFramesAndSummary) {
   for (const auto& e : std::filesystem::directory_iterator(dir / "frames")) frames += e.path().extension() == ".png";
   EXPECT_GE(frames, 10);  // 2 per simulated second; the replay lasts longer than the 5 s of close, lift and hold
   EXPECT_GT(std::filesystem::file_size(dir / "summary.png"), 1000u);
+  // The verdict says which plan it judged: the plan file's bytes, scene and seed.
+  const std::string plan_text = slurp(dir / "plan.json");
+  std::uint64_t h = 1469598103934665603ull;
+  for (const unsigned char c : plan_text) h = (h ^ c) * 1099511628211ull;
+  char id[17];
+  std::snprintf(id, sizeof id, "%016llx", static_cast<unsigned long long>(h));
+  EXPECT_EQ(verdict["plan"]["id"], id);
+  EXPECT_EQ(verdict["plan"]["seed"], 3);
+  EXPECT_EQ(verdict["plan"]["scene"], nlohmann::json::parse(plan_text)["scene"]);
+  // A run into the same folder that finds no plan leaves no earlier verdict or frames beside its plan.
+  const CliRun again = graspsim("run " + q(src("scenes/compare_free.yaml")) + " --seed 3 --timeout 0 --iterations 1 --out " +
+                                q(dir.string()) + " --frames " + q((dir / "frames").string()));
+  EXPECT_EQ(again.code, 1) << again.out << again.err;
+  EXPECT_EQ(nlohmann::json::parse(slurp(dir / "plan.json"))["status"], "timeout");
+  EXPECT_FALSE(std::filesystem::exists(dir / "verdict.json"));
+  EXPECT_TRUE(std::filesystem::is_empty(dir / "frames"));
+  for (const auto& e : std::filesystem::directory_iterator(dir))
+    EXPECT_EQ(e.path().string().find(".tmp."), std::string::npos) << e.path();  // no temporary file left
 }
 
 /// The second robot through the same commands: nothing in them is ARMAR-III's.
@@ -231,6 +255,120 @@ TEST(Cli, BadInputGivesOneLineAndExitCode2) {
     EXPECT_EQ(r.code, 2) << c.args << "\n" << r.err;
     EXPECT_EQ(r.errLines(), 1) << c.args << "\n" << r.err;
     EXPECT_NE(r.err.find(c.expect), std::string::npos) << c.args << "\n" << r.err;
+  }
+}
+
+/// Bad input as a hostile user brings it: options out of range, plans that do not fit, output
+/// folders that cannot be written, files whose content is odd. Each is exit 2 with one line
+/// naming the file and field or the option.
+TEST(Cli, BadInputTriedAtScaleGivesExit2AndOneLine) {
+  const auto dir = scratch();
+  const std::string free_scene = q(src("scenes/compare_free.yaml"));
+  const std::string plan_file = src("tests/physics/data/compare_free.plan.json");
+  const std::string plan = q(plan_file);
+  std::ofstream(dir / "cube.json") << R"([{"p":[0.05,0,0],"n":[1,0,0]},{"p":[-0.05,0,0],"n":[-1,0,0]},
+    {"p":[0,0.05,0],"n":[0,1,0]},{"p":[0,-0.05,0],"n":[0,-1,0]},{"p":[0,0,0.05],"n":[0,0,1]},{"p":[0,0,-0.05],"n":[0,0,-1]}])";
+  std::ofstream(dir / "long_normal.json") << R"([{"p":[0.05,0,0],"n":[1e200,0,0]},{"p":[-0.05,0,0],"n":[-1,0,0]}])";
+  const std::string cube = q((dir / "cube.json").string());
+  auto planWith = [&](const std::string& name, const std::function<void(nlohmann::json&)>& edit) {
+    nlohmann::json j = nlohmann::json::parse(slurp(plan_file));
+    edit(j);
+    std::ofstream(dir / name) << j.dump(1);
+    return q((dir / name).string());
+  };
+  std::string huge = slurp(plan_file);
+  huge.replace(huge.find("\"seed\":"), 7, "\"seed\": 1e400, \"x\":");
+  std::ofstream(dir / "huge.json") << huge;
+  std::string scene_text = slurp(src("scenes/compare_free.yaml"));
+  std::ofstream(dir / "key.yaml") << scene_text.replace(scene_text.find("format: 1"), 9, "format: 1\n[1, 2]: 3");
+  std::ofstream(dir / "a_file") << "x";
+  const struct {
+    std::string args, expect;
+  } cases[] = {
+      {"quality --contacts " + cube + " --length 1e-300", "--length: must lie in [1e-6, 1e6] m"},
+      {"quality --contacts " + cube + " --mu 1e300", "--mu: must be at most 100"},
+      {"quality --contacts " + q((dir / "long_normal.json").string()), "contact 0: n: length must lie in"},
+      {"quality --contacts " + cube + " --sides 64 --object " + q(src("scenes/meshes/can.obj")), "--sides: with --object at most 32"},
+      {"simulate " + free_scene + " " + plan + " --hold 1e9", "--hold: must be a finite number of seconds in [0, 600]"},
+      {"simulate " + free_scene + " " + plan + " --hold inf", "--hold: must be a finite number of seconds"},
+      {"plan " + free_scene + " --timeout nan", "--timeout: must be a finite number of seconds"},
+      {"validate " + free_scene + " " + plan + " --resolution 1e-300", "--resolution: must be a finite number in"},
+      {"validate " + free_scene + " " + planWith("no_arms.json", [](auto& j) { j["arms"] = nlohmann::json::array(); }),
+       "no_arms.json: arms: no arm to replay"},
+      {"validate " + free_scene + " " + planWith("start_only.json", [](auto& j) {
+         auto& path = j["arms"][0]["pruned_path"];
+         path = nlohmann::json::array({path[0]});
+       }),
+       "start_only.json: arms[0].pruned_path: only the start configuration"},
+      {"validate " + free_scene + " " + planWith("left.json", [](auto& j) { j["arms"][0]["joint_names"][3] = "Shoulder_1_L"; }),
+       "left.json: arms[0].joint_names: 'Shoulder_1_L' does not move hand 'right'"},
+      {"validate " + q(src("scenes/reference_can.yaml")) + " " + plan, "compare_free.plan.json: scene: the plan is for"},
+      {"validate " + free_scene + " " + q((dir / "huge.json").string()), "huge.json: malformed JSON"},
+      {"render " + free_scene + " --plan " + q((dir / "huge.json").string()) + " --out " + q((dir / "x.png").string()), "huge.json: malformed JSON"},
+      {"info " + q((dir / "key.yaml").string()), "key.yaml: line 5: a key must be a plain string"},
+      {"info " + q(src("robots/armar3")), "is a directory"},
+      {"run " + free_scene + " --iterations 1 --out " + q((dir / "a_file").string()), "--out: '"},
+      {"run " + free_scene + " --iterations 1 --out " + q((dir / "a_file" / "sub").string()), "--out: cannot create the directory"},
+      {"run " + free_scene + " --iterations 1 --out ''", "--out: empty directory name"},
+      {"run " + free_scene + " --iterations 1 --out " + q((dir / "o").string()) + " --frames " + q((dir / "a_file").string()),
+       "--frames: '"},
+  };
+  for (const auto& c : cases) {
+    const CliRun r = graspsim(c.args);
+    EXPECT_EQ(r.code, 2) << c.args << "\n" << r.out << r.err;
+    EXPECT_EQ(r.errLines(), 1) << c.args << "\n" << r.err;
+    EXPECT_NE(r.err.find(c.expect), std::string::npos) << c.args << "\n" << r.err;
+  }
+}
+
+/// Many contacts: epsilon still comes (the volume, the full 6D hull, is left out above its limit),
+/// and the command answers in seconds, not minutes.
+TEST(Cli, QualityOfManyContactsAnswersQuickly) {
+  const auto dir = scratch();
+  std::ofstream f(dir / "many.json");
+  f << "[";
+  for (int i = 0; i < 1000; ++i) {
+    // Points on a sphere (golden-angle spiral), normals outward.
+    const double z = 1.0 - 2.0 * (i + 0.5) / 1000, r = std::sqrt(1.0 - z * z), t = 2.399963229728653 * i;
+    f << (i ? "," : "") << "{\"p\":[" << 0.05 * r * std::cos(t) << "," << 0.05 * r * std::sin(t) << "," << 0.05 * z
+      << "],\"n\":[" << r * std::cos(t) << "," << r * std::sin(t) << "," << z << "]}";
+  }
+  f << "]";
+  f.close();
+  const auto t0 = std::chrono::steady_clock::now();
+  const CliRun r = graspsim("quality --contacts " + q((dir / "many.json").string()) + " --json");
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_TRUE(j["force_closure"].get<bool>());
+  EXPECT_TRUE(j["volume"].is_null());
+  EXPECT_LT(s, 30.0);
+  // More wrenches than that: refused at once rather than computed for minutes.
+  const CliRun big = graspsim("quality --contacts " + q((dir / "many.json").string()) + " --sides 1024");
+  EXPECT_EQ(big.code, 2);
+  EXPECT_NE(big.err.find("1000 contacts x 1024 pyramid sides = 1024000 wrenches; at most 10000"), std::string::npos) << big.err;
+}
+
+/// Some of the fuzz pass's mutants (tests/unit/fuzz_test.cpp runs a few hundred in-process)
+/// through the program: every outcome is exit 0, 1 or 2, and a 2 is one line naming a file.
+TEST(Cli, FuzzedScenesAndPlansGiveExit012) {
+  const auto dir = scratch();
+  std::string scene_text = slurp(src("scenes/reference_can.yaml"));
+  for (const auto& [from, to] : {std::pair<std::string, std::string>{"../robots/", src("robots/")}, {" meshes/", " " + src("scenes/meshes/")}})
+    for (std::size_t at = scene_text.find(from); at != std::string::npos; at = scene_text.find(from, at + to.size()))
+      scene_text.replace(at, from.size(), to);
+  const std::string plan_text = slurp(src("tests/physics/data/compare_free.plan.json"));
+  std::mt19937_64 rng(20261220);
+  for (int i = 0; i < 24; ++i) {
+    const bool scene = i % 2 == 0;
+    const std::string file = (dir / (scene ? "s" + std::to_string(i) + ".yaml" : "p" + std::to_string(i) + ".json")).string();
+    std::ofstream(file) << (scene ? graspsim::fuzz::mutateYaml(scene_text, rng) : graspsim::fuzz::mutateJson(plan_text, rng));
+    const CliRun r = graspsim(scene ? "info " + q(file) : "validate " + q(src("scenes/compare_free.yaml")) + " " + q(file));
+    EXPECT_TRUE(r.code == 0 || r.code == 1 || r.code == 2) << file << " exit " << r.code << "\n" << r.err;
+    if (r.code == 2) {
+      EXPECT_EQ(r.errLines(), 1) << file << "\n" << r.err;
+      EXPECT_TRUE(r.err.rfind("graspsim: " + file, 0) == 0 || r.err.rfind("graspsim: " + src(""), 0) == 0) << file << "\n" << r.err;
+    }
   }
 }
 
