@@ -13,7 +13,8 @@ endif()
 option(GRASPSIM_BUILD_TESTS "Build the test suite" ON)
 option(GRASPSIM_BUILD_BENCH "Build the Google Benchmark programs" ON)
 set(GRASPSIM_SANITIZE "" CACHE STRING
-    "Sanitizers: ON (= address,undefined), or a list such as address,undefined or thread; empty for none")
+    "Sanitizers: ON (= address,undefined), or a list such as address,undefined, undefined or thread; empty for none. \
+With undefined, float-cast-overflow is added (GCC leaves it out of undefined)")
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(GRASPSIM_SANITIZE)
@@ -21,6 +22,11 @@ if(GRASPSIM_SANITIZE)
     set(_sanitizers "address,undefined")
   else()
     set(_sanitizers "${GRASPSIM_SANITIZE}")
+  endif()
+  # A double converted to an integer it does not fit (a plan's 1e300 read as a count, inf hold
+  # seconds as steps) is undefined behaviour that GCC's -fsanitize=undefined does not check.
+  if(_sanitizers MATCHES "undefined" AND NOT _sanitizers MATCHES "float-cast-overflow")
+    string(APPEND _sanitizers ",float-cast-overflow")
   endif()
   message(STATUS "graspsim: sanitizers ${_sanitizers}")
   add_compile_options(-fsanitize=${_sanitizers} -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
