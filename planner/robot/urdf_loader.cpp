@@ -180,7 +180,7 @@ std::string resolveMeshPath(const std::string& reference, const std::string& urd
 RobotModel loadUrdf(const std::string& path) {
   std::error_code ec;
   if (fs::is_directory(path, ec)) throw Error(path, "is a directory, not a URDF file");
-  if (!fs::exists(path, ec)) throw Error(path, "URDF file not found");
+  if (!fs::exists(path, ec)) throw Error(path, "cannot open URDF file: not found");
   std::ifstream in(path);
   if (!in) throw Error(path, "cannot open URDF file");
   std::stringstream buffer;

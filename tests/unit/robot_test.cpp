@@ -102,7 +102,16 @@ TEST(BadRobotInput, UrdfProblemsNameTheFile) {
 
 TEST(BadRobotInput, HandDescriptionProblemsNameTheField) {
   const auto dir = scratchDir();
-  const auto urdf = writeFile(dir, "r.urdf", urdfWith("<sphere radius=\"0.1\"/>"));
+  // An arm joint j0 that carries the hand (link arm) and its finger joint j1: a hand's group may
+  // hold only joints between the root and the hand, its fingers only joints below it.
+  std::string arm = urdfWith("<sphere radius=\"0.1\"/>");
+  const std::string to_base = "<parent link=\"base\"/>";
+  arm.replace(arm.find(to_base), to_base.size(), "<parent link=\"arm\"/>");
+  arm.replace(arm.find("<joint name=\"j1\""), 0,
+              "<joint name=\"j0\" type=\"revolute\"><parent link=\"base\"/><child link=\"arm\"/><axis xyz=\"0 0 1\"/>"
+              "<limit lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"1\"/></joint>\n  <link name=\"arm\"><inertial><mass value=\"1\"/>"
+              "<inertia ixx=\"1\" iyy=\"1\" izz=\"1\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/></inertial></link>\n  ");
+  const auto urdf = writeFile(dir, "r.urdf", arm);
   auto hands = [&](const std::string& text) { return writeFile(dir, "r.hands.yaml", text); };
 
   EXPECT_NE(errorOf([&] { loadRobot(urdf, hands("groups: {g: [j1]\n")); }).find("r.hands.yaml: malformed YAML"), std::string::npos);
@@ -114,7 +123,7 @@ TEST(BadRobotInput, HandDescriptionProblemsNameTheField) {
             std::string::npos);
   EXPECT_NE(errorOf([&] { loadRobot(urdf, hands("grops: {}\n")); }).find("grops: unknown field"), std::string::npos);
   const std::string hand =
-      "groups: {g: [j1]}\nhands:\n  h:\n    groups: [g]\n    base_link: l1\n    tcp: l1\n    gcp: l1\n"
+      "groups: {g: [j0]}\nhands:\n  h:\n    groups: [g]\n    base_link: arm\n    tcp: l1\n    gcp: l1\n"
       "    fingers: [{name: f, joints: [{joint: JOINT}]}]\n    preshapes: {open: {j1: 0}}\n";
   auto handWith = [&](const std::string& joint) {
     std::string s = hand;
