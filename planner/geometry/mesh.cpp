@@ -15,6 +15,7 @@
 #include <string_view>
 
 #include "core/error.h"
+#include "core/hash.h"
 
 namespace graspsim {
 
@@ -71,16 +72,9 @@ Eigen::Vector3d TriangleMesh::solidCentroid() const {
 }
 
 std::uint64_t TriangleMesh::contentHash() const {
-  std::uint64_t h = 1469598103934665603ull;
-  auto mix = [&h](const void* data, std::size_t n) {
-    const auto* p = static_cast<const unsigned char*>(data);
-    for (std::size_t i = 0; i < n; ++i) {
-      h ^= p[i];
-      h *= 1099511628211ull;
-    }
-  };
-  for (const auto& v : vertices) mix(v.data(), sizeof(double) * 3);
-  for (const auto& f : triangles) mix(f.data(), sizeof(int) * 3);
+  std::uint64_t h = kFnv1aOffset;
+  for (const auto& v : vertices) h = fnv1a(v.data(), sizeof(double) * 3, h);
+  for (const auto& f : triangles) h = fnv1a(f.data(), sizeof(int) * 3, h);
   return h;
 }
 
