@@ -1,6 +1,7 @@
 # graspsim::planner — model, kinematics, scenes, collision world, grasp analysis, planners.
 add_library(graspsim_planner SHARED
   core/yaml_reader.cpp
+  core/text_file.cpp
   geometry/mesh.cpp
   geometry/shape.cpp
   robot/robot_model.cpp
@@ -10,6 +11,7 @@ add_library(graspsim_planner SHARED
   scene/scene.cpp
   collision/collision_world.cpp
   plan/plan.cpp
+  plan/plan_check.cpp
   motion/tree.cpp
   grasp/approach_sphere.cpp
   grasp/wrench_space.cpp

@@ -46,8 +46,8 @@ struct GraspRrt::Impl {
     if (!start.valid) throw Error(scene_->source, "start configuration is invalid: " + start.describe());
     validator_ = std::make_unique<MotionValidator>(world_, group_, o.edge_resolution_m);
     solution_validator_ = std::make_unique<MotionValidator>(world_, group_, o.solution_resolution_m);
-    lower_ = group_.gather(scene_->robot->model.lowerLimits());
-    upper_ = group_.gather(scene_->robot->model.upperLimits());
+    lower_ = group_.gather(scene_->robot->model.samplingLower(q0_));
+    upper_ = group_.gather(scene_->robot->model.samplingUpper(q0_));
     addNode(group_.gather(q0_), -1, false);
   }
 
@@ -186,7 +186,9 @@ struct GraspRrt::Impl {
     std::mt19937_64 prune_rng(rng_());
     auto pruned = prunePathVerified(path, edgeValidator(*validator_), edgeValidator(*solution_validator_), prune_rng,
                                     o_.pruning);
-    if (!pruned) throw Error("Grasp-RRT", "an accepted path fails its own solution check");  // a bug, not bad input
+    // A broken invariant, not bad input: std::logic_error, which the command line reports as an
+    // internal error (exit 3).
+    if (!pruned) throw std::logic_error("Grasp-RRT: an accepted path fails its own solution check");
     return *pruned;
   }
 

@@ -4,9 +4,9 @@
 // another scene, unknown joints, waypoints of the wrong width: one line naming file and field).
 // --robustness replays it under perturbations too (held / marginal / dropped).
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -16,6 +16,7 @@
 #include "commands.h"
 #include "replay_frames.h"
 #include "core/error.h"
+#include "core/text_file.h"
 #include "dynamics/lift_test.h"
 #include "plan/plan.h"
 #include "scene/scene.h"
@@ -35,20 +36,33 @@ struct SimulateOptions {
 };
 
 int runSimulate(const SimulateOptions& o) {
-  if (o.grip_effort && !(*o.grip_effort > 0.0)) throw Error("--grip-effort", "must be > 0");
-  if (!(o.hold_time >= 0.0)) throw Error("--hold", "must not be negative");
+  // NaN fails the comparison too: a grip must be a finite positive number.
+  if (o.grip_effort && !(std::isfinite(*o.grip_effort) && *o.grip_effort > 0.0))
+    throw Error("--grip-effort", "must be a finite number > 0");
+  requireSeconds("--hold", o.hold_time, kMaxSimulatedSeconds);
   // Bullet's contacts need a step well below the fingers' contact time scale; 10 ms is where
   // the finger contacts of the test scenes stop resolving, 10 us makes a replay take hours.
   if (!(o.dt >= 1e-5 && o.dt <= 1e-2)) throw Error("--dt", "must be within [1e-5, 0.01] s");
+  checkFrameOutput(o.frames);
   const auto scene = loadScene(o.scene);
-  const Plan plan = loadPlan(o.plan);
+  const std::string plan_text = readTextFile(o.plan, "plan file");
+  const Plan plan = planFromJson(plan_text, o.plan);
+  // Outputs are checked (and what an earlier run left there removed) before the simulation.
+  std::filesystem::path verdict_file, replay_file;
+  if (!o.out.empty()) {
+    makeOutputDirectory("--out", o.out);
+    verdict_file = std::filesystem::path(o.out) / "verdict.json";
+    replay_file = std::filesystem::path(o.out) / "replay.json";
+    removeStaleFile(verdict_file.string());
+    removeStaleFile(replay_file.string());
+  }
+  if (!o.frames.dir.empty()) prepareFrameDirectory(o.frames);
   LiftTestOptions lo;
   lo.shake = o.shake;
   lo.grip_effort = o.grip_effort;
   lo.hold_time = o.hold_time;
   lo.preshape = o.preshape;
   lo.sim.time_step = o.dt;
-  checkFrameOutput(o.frames);
   lo.record_interval = !o.frames.dir.empty() ? 1.0 / o.frames.fps : (o.out.empty() ? 0.0 : o.record_interval);
   std::optional<RobustnessVerdict> robust;
   if (o.robustness) robust = judgeRobustness(*scene, plan, lo, o.plan);
@@ -65,15 +79,8 @@ int runSimulate(const SimulateOptions& o) {
   }
 
   if (!o.out.empty()) {
-    std::filesystem::create_directories(o.out);
-    const auto path = std::filesystem::path(o.out) / "verdict.json";
-    std::ofstream f(path);
-    if (!f) throw Error(path.string(), "cannot open for writing");
-    f << json << '\n';
-    const auto frames = std::filesystem::path(o.out) / "replay.json";
-    std::ofstream g(frames);
-    if (!g) throw Error(frames.string(), "cannot open for writing");
-    g << verdictToJson(v, true) << '\n';
+    writeTextFile(verdict_file.string(), verdictWithPlan(json, o.plan, plan_text, plan.scene, plan.seed));
+    writeTextFile(replay_file.string(), verdictWithPlan(verdictToJson(v, true), o.plan, plan_text, plan.scene, plan.seed));
   }
   if (!o.frames.dir.empty()) writeReplayFrames(*scene, v, o.frames, "simulate");
   if (o.json) {
@@ -109,7 +116,7 @@ void addSimulateCommand(CLI::App& root, int& exit_code) {
   sub->add_option_function<double>("--grip-effort,--grip-torque", [o](const double& v) { o->grip_effort = v; },
                   "Finger motor effort for every finger joint, N m (revolute) or N (prismatic), capped at the URDF "
                   "effort; default: each joint's grip_effort from the hand description");
-  sub->add_option("--hold", o->hold_time, "Hold time in s")->capture_default_str();
+  sub->add_option("--hold", o->hold_time, "Hold time in s, at most " + std::to_string(static_cast<int>(kMaxSimulatedSeconds)))->capture_default_str();
   sub->add_option("--dt", o->dt, "Simulation time step in s")->capture_default_str();
   sub->add_flag("--robustness", o->robustness,
                 "Also replay with the object's friction x0.8 and x1.2 and with half the time step: held (all hold), "
