@@ -3,12 +3,13 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# One gtest executable per label; each test becomes its own ctest entry.
+# One gtest executable per label; each test becomes its own ctest entry. The longest test takes
+# about 15 s: a 300 s limit turns a hang into one failed test instead of a stalled suite.
 function(graspsim_add_gtest name label)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE graspsim::planner graspsim::sim GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE GRASPSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} PROPERTIES LABELS ${label} TIMEOUT 300 DISCOVERY_TIMEOUT 60)
 endfunction()
 
 graspsim_add_gtest(unit_tests unit
@@ -33,7 +34,7 @@ graspsim_add_gtest(unit_tests unit
 add_executable(bimanual_tests unit/bimanual_test.cpp)
 target_link_libraries(bimanual_tests PRIVATE graspsim::planner GTest::gtest_main)
 target_compile_definitions(bimanual_tests PRIVATE GRASPSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(bimanual_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} PROPERTIES LABELS bimanual DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(bimanual_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} PROPERTIES LABELS bimanual TIMEOUT 300 DISCOVERY_TIMEOUT 60)
 # Off-screen rendering (OSMesa) and physics validation (Bullet dynamics) run alone with
 # ctest -L render / -L physics.
 graspsim_add_gtest(render_tests render unit/render_test.cpp)
@@ -60,7 +61,7 @@ add_executable(e2e_tests e2e/cli_test.cpp e2e/baselines_cli_test.cpp)
 target_link_libraries(e2e_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(e2e_tests PRIVATE GRASPSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GRASPSIM_EXE="$<TARGET_FILE:graspsim>")
 add_dependencies(e2e_tests graspsim)
-gtest_discover_tests(e2e_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} PROPERTIES LABELS e2e DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(e2e_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} PROPERTIES LABELS e2e TIMEOUT 300 DISCOVERY_TIMEOUT 60)
 
 # Benchmarks cannot rot: each runs once, minimally, as a smoke test.
 if(GRASPSIM_BUILD_BENCH)

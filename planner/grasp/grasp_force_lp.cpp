@@ -122,6 +122,13 @@ GraspForceResult solveLocked(const GraspForceProblem& pr, const std::vector<Wren
   // feasible (same objective, same matrix), so the dual simplex starts from it.
   parm.meth = GLP_DUALP;
   parm.presolve = GLP_OFF;  // the presolver would discard the basis we reuse
+  // A bound on the pivots, so that a stalling simplex cannot hang the planner (seen: GLPK's dual
+  // simplex cycling on a degenerate Panda-like pinch). An optimum takes a few dozen pivots; the
+  // bound is a count, not a time, so the same grasp gets the same answer on any machine.
+  const int pivots = 50 * (glp_get_num_rows(lp) + glp_get_num_cols(lp));
+  parm.it_lim = pivots;
+  glp_smcp fallback = parm;  // from a fresh basis with the primal simplex
+  fallback.meth = GLP_PRIMAL;
 
   double worst = kMaxLiftMargin + 1.0;
   std::vector<double> lambda, lambda_worst;
@@ -133,11 +140,15 @@ GraspForceResult solveLocked(const GraspForceProblem& pr, const std::vector<Wren
       margin = kMaxLiftMargin;  // nothing to resist
     } else if (nc > 0) {
       for (int i = 0; i < 6; ++i) glp_set_row_bnds(lp, 1 + i, GLP_FX, -W[i], -W[i]);
+      parm.it_lim = glp_get_it_cnt(lp) + pivots;  // GLPK counts pivots over the problem's life
       int ret = glp_simplex(lp, &parm);
-      if (ret == GLP_EBADB || ret == GLP_ESING || ret == GLP_ECOND) {
-        // The reused basis went bad numerically: start this wrench from a fresh one.
+      if (ret == GLP_EBADB || ret == GLP_ESING || ret == GLP_ECOND || ret == GLP_EITLIM) {
+        // The reused basis went bad numerically, or the dual simplex stalled: start this wrench
+        // from a fresh basis with the primal simplex.
         glp_adv_basis(lp, 0);
-        ret = glp_simplex(lp, &parm);
+        fallback.it_lim = glp_get_it_cnt(lp) + pivots;
+        ret = glp_simplex(lp, &fallback);
+        if (ret == GLP_EITLIM) ++out.stalled;  // counted, and this wrench is not held (margin 0)
       }
       if (ret == 0 && glp_get_status(lp) == GLP_OPT) {
         const double eta = glp_get_obj_val(lp);

@@ -101,6 +101,7 @@ struct GraspForceResult {
   /// effort fraction 1 / margin (empty if it is infeasible or the margin is capped).
   std::vector<Eigen::Vector3d> forces;
   int simplex_iterations = 0;       ///< over all wrenches (diagnostics)
+  int stalled = 0;                  ///< wrenches whose simplex hit its pivot bound twice (judged not held: margin 0)
 };
 
 /// Throws graspsim::Error for a bad problem: invalid pyramid, non-finite or zero-length contact

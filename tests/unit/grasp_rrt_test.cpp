@@ -65,6 +65,20 @@ TEST(GraspRrtContract, KitchenDrawerCupWithinAnIterationBudget) {
   EXPECT_EQ(again.grasp.quality, plan.grasp.quality);
 }
 
+// Under the lift criterion the search reaches grasps whose force LP is degenerate: on the
+// Panda-like pinch of the mug, seed 6 met one on which GLPK's dual simplex cycled without end
+// (the planner hung). With the pivot bound and the primal fallback (grasp_force_lp.cpp) the
+// search goes on and ends with an accepted grasp.
+TEST(GraspRrtContract, LiftCriterionSurvivesADegenerateForceProblem) {
+  const auto scene = loadScene(sourcePath("scenes/panda_table_mug.yaml"));
+  GraspRrtOptions o = budget(2000);
+  o.evaluation.criterion = GraspCriterion::kLift;
+  const Plan plan = planGraspRrt(scene, o, 6);
+  ASSERT_TRUE(plan.success());
+  ASSERT_TRUE(plan.grasp.lift_margin.has_value());
+  EXPECT_GE(*plan.grasp.lift_margin, 1.0);
+}
+
 TEST(GraspRrtContract, SameSeedSamePlan) {
   const auto scene = loadScene(sourcePath("scenes/reference_can.yaml"));
   const Plan a = planGraspRrt(scene, budget(3000), 7), b = planGraspRrt(scene, budget(3000), 7);
