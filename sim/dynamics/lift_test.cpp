@@ -531,8 +531,9 @@ void classifyLiftOutcome(LiftVerdict& v, const LiftTestOptions& opt, double lift
     const bool behind = v.rise_at_drop_m < 0.1 * lift;
     v.failure = behind ? LiftFailure::LeftBehind : LiftFailure::SlippedDuringLift;
     v.failed_phase = "lift";
-    v.reason = std::string(behind ? "left behind at the lift start" : "slipped during the lift") + ": object rose " +
-               fmt(v.rise_m) + " m of " + fmt(lift) + " m";
+    v.reason = std::string(behind ? "left behind at the lift start (it slid " : "slipped during the lift (it slid ") +
+               fmt(opt.max_slip) + " m in the hand after rising " + fmt(v.rise_at_drop_m) + " m); object rose " + fmt(v.rise_m) +
+               " m of " + fmt(lift) + " m";
   } else if (v.rise_m < opt.min_rise_fraction * lift) {
     v.failure = LiftFailure::SlippedDuringLift;
     v.failed_phase = "lift";
