@@ -97,8 +97,8 @@ int runRun(const RunOptions& o) {
   const LiftVerdict v = runLiftTest(*scene, plan, lift, plan_file);
   writeTextFile(verdict_file, verdictWithPlan(verdictToJson(v), plan_file, plan_text, plan.scene, plan.seed));
   std::cout << "simulate: " << (v.failure == LiftFailure::SimulationFault ? "SIMULATION FAULT" : v.held ? "HELD" : "DROPPED") << " ("
-            << v.reason << "; " << v.hand_contacts << " of " << v.planned_contacts << " planned contacts, slip in the hold "
-            << v.slip_m << " m) -> " << verdict_file << '\n';
+            << v.reason << "; " << v.hand_contacts << " hand contact points for " << v.planned_contacts
+            << " planned contacts, slip in the hold " << v.slip_m << " m) -> " << verdict_file << '\n';
   std::cout.flush();  // the frame writer reports on stderr: keep the lines in order when piped
   if (!o.frames.dir.empty()) writeReplayFrames(*scene, v, o.frames, "run");
   return v.held ? 0 : 1;

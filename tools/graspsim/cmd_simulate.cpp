@@ -86,7 +86,7 @@ int runSimulate(const SimulateOptions& o) {
   if (o.json) {
     std::cout << json << '\n';
   } else {
-    std::printf("%s: %s (rise %.3f m, slip %.4f m, rotation %.2f deg, grip %.1f N, %d of %d planned contacts, "
+    std::printf("%s: %s (rise %.3f m, slip %.4f m, rotation %.2f deg, grip %.1f N, %d hand contact points for %d planned contacts, "
                 "pushed %.4f m while closing, %.2f s simulated in %.2f s)\n",
                 v.failure == LiftFailure::SimulationFault ? "SIMULATION FAULT" : v.held ? "HELD" : "DROPPED", v.reason.c_str(),
                 v.rise_m, v.slip_m, v.rotation_deg, v.grip_force_n, v.hand_contacts, v.planned_contacts,
