@@ -4,6 +4,7 @@
 // status values in results. The command line turns an Error into one line on stderr and
 // exit code 2.
 
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 
@@ -16,5 +17,12 @@ class Error : public std::runtime_error {
       : std::runtime_error(where.empty() ? what : where + ": " + what) {}
   explicit Error(const std::string& message) : std::runtime_error(message) {}
 };
+
+/// A number as messages show it: four significant digits ("0.1", "1.234e-05", "inf").
+inline std::string messageNumber(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.4g", v);
+  return buf;
+}
 
 }  // namespace graspsim

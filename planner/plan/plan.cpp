@@ -191,6 +191,11 @@ PlanStats readStats(const Reader& s) {
 
 }  // namespace
 
+const std::map<std::string, double>& closedFingerValues(const Plan& plan, std::size_t i) {
+  const auto& own = plan.arms[i].grasp.hand_joint_values;
+  return own.empty() ? plan.grasp.hand_joint_values : own;
+}
+
 std::string planToJson(const Plan& plan) {
   json j;
   j["format"] = Plan::kFormat;

@@ -83,6 +83,10 @@ struct Plan {
 };
 
 /// JSON text of a plan (pretty-printed).
+/// The closed finger values of arm `i`, as every reader takes them: the arm's own grasp, else
+/// (an older bimanual plan) the plan's combined one.
+const std::map<std::string, double>& closedFingerValues(const Plan& plan, std::size_t i);
+
 std::string planToJson(const Plan& plan);
 /// Parses a plan; throws Error naming `where` (a file name) and the field on bad input.
 Plan planFromJson(const std::string& text, const std::string& where);

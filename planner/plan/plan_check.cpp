@@ -14,17 +14,7 @@ namespace {
 
 std::string stemOf(const std::string& path) { return std::filesystem::path(path).stem().string(); }
 
-std::string fmt(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.4g", v);
-  return buf;
-}
-
-/// The closed finger values of arm i: its own grasp, else the plan's combined one.
-const std::map<std::string, double>& fingerValuesOf(const Plan& plan, std::size_t i) {
-  const auto& own = plan.arms[i].grasp.hand_joint_values;
-  return own.empty() ? plan.grasp.hand_joint_values : own;
-}
+std::string fmt(double v) { return messageNumber(v); }
 
 }  // namespace
 
@@ -87,7 +77,7 @@ void checkPlanForScene(const Scene& scene, const Plan& plan, const std::string& 
       }
     }
     const auto fingers = hand->fingerQIndices();
-    const auto& values = fingerValuesOf(plan, i);
+    const auto& values = closedFingerValues(plan, i);
     if (replay && values.empty()) throw Error(where, field + ".grasp.hand_joint_values: empty (no closed finger values)");
     for (const auto& [name, v] : values) {
       const int j = model.findJoint(name);

@@ -18,17 +18,7 @@ namespace graspsim {
 
 namespace {
 
-std::string fmt(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.4g", v);
-  return buf;
-}
-
-/// The closed finger values of arm i: its own grasp, else the plan's combined one.
-const std::map<std::string, double>& fingerValuesOf(const Plan& plan, std::size_t i) {
-  const auto& own = plan.arms[i].grasp.hand_joint_values;
-  return own.empty() ? plan.grasp.hand_joint_values : own;
-}
+std::string fmt(double v) { return messageNumber(v); }
 
 /// One finger joint's command.
 struct FingerCommand {
@@ -225,7 +215,7 @@ void LiftTrial::setUpFingers() {
     if (!wanted.empty() && !pre) throw Error("preshape", "hand '" + hand.name + "' has no preshape '" + wanted + "'");
     if (pre)
       for (const auto& [qi, val] : pre->values) q_cmd_[qi] = val;
-    const auto& values = fingerValuesOf(plan_, i);
+    const auto& values = closedFingerValues(plan_, i);
     for (std::size_t f = 0; f < hand.fingers.size(); ++f)
       for (const FingerJoint& fj : hand.fingers[f].joints) {
         FingerCommand c;
