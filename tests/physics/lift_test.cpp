@@ -5,10 +5,9 @@
 //
 // Plans: tests/physics/data/compare_free.plan.json was written by the Grasp-RRT planner
 // (`graspsim plan scenes/compare_free.yaml --seed 1`, raw path replaced by the pruned one),
-// kitchen_drawer_cup.seed104.plan.json too (provenance next to it). A kitchen_drawer_cup plan
-// that holds is taken from $GRASPSIM_DRAWER_CUP_PLAN or tests/physics/data/kitchen_drawer_cup.plan.json
-// when one exists (none of the planner's drawer grasps tried holds: the .md next to the seed-104
-// plan), else that test is skipped.
+// kitchen_drawer_cup.seed104.plan.json too (provenance next to it), and kitchen_drawer_cup.plan.json,
+// a drawer grasp planned under the lift criterion that holds ($GRASPSIM_DRAWER_CUP_PLAN replays
+// another).
 
 #include <gtest/gtest.h>
 
@@ -266,11 +265,11 @@ TEST(LiftTest, DrawerCupRimGraspDrops) {
   EXPECT_GE(v.hand_contacts, 3);
 }
 
-// kitchen_drawer_cup: the grasp, when a plan that holds exists. None of the planner's
-// drawer grasps tried so far holds robustly (seed104.plan.md: default options, --min-contacts 5,
-// --anytime 30, --min-quality 0.05, --preshape precision; seed 107 "holds" by chance, its
-// verdict flips with 0.1 N m of grip; with the closest-point contact normal seeds 101-112 give
-// three rim grasps, none held), so this skips unless $GRASPSIM_DRAWER_CUP_PLAN names one.
+// kitchen_drawer_cup: a planned grasp that holds. tests/physics/data/kitchen_drawer_cup.plan.json
+// is Grasp-RRT's plan for seed 1 under the lift criterion (provenance in
+// kitchen_drawer_cup.plan.md): thumb on the cup's outer +x wall and rim, four fingers on the
+// -x/+y side, lift margin 2.9. $GRASPSIM_DRAWER_CUP_PLAN replays another plan instead. It holds
+// (and in all four robustness variants: measured), and the hand left open leaves the cup.
 TEST(LiftTest, DrawerCupPlannedGraspHolds) {
   std::string path = test::sourcePath("tests/physics/data/kitchen_drawer_cup.plan.json");
   if (const char* env = std::getenv("GRASPSIM_DRAWER_CUP_PLAN")) path = env;
@@ -282,15 +281,17 @@ TEST(LiftTest, DrawerCupPlannedGraspHolds) {
   LiftTestOptions open = shortHold();
   open.mutation = HandMutation::Open;
   EXPECT_FALSE(runLiftTest(*scene, plan, open, path).held);
-  // The broken versions of the same grasp: one finger (the first, the thumb) with the
-  // others limp, and the 0.2 kg cup made 20x heavier (39 N, against the 0.6-1.0 N m per joint
-  // of the hand's grip; see PlannedGraspHolds for the spray bottle).
-  LiftTestOptions one = shortHold();
-  one.mutation = HandMutation::OneFinger;
-  EXPECT_FALSE(runLiftTest(*scene, plan, one, path).held);
+  // The cup made 100x heavier (20 kg, 196 N): the hand squeezes it with ~130 N in all
+  // (measured, grip_force_n), so friction can carry at most 0.6 * 130 N = 78 N, and no contact
+  // is under the rim to carry it by its normal force. (20x, 39 N, holds: that is within the
+  // grip.) One finger with the others limp is no negative case here: the limp fingers are
+  // pushed onto their open stops, which then oppose the active finger like a jaw, and the cup
+  // held with the thumb, index, middle or ring finger alone (only the pinky alone dropped it).
   Scene heavy = *scene;
-  heavy.object.mass *= 20.0;
-  EXPECT_FALSE(runLiftTest(heavy, plan, shortHold(), path).held);
+  heavy.object.mass *= 100.0;
+  const LiftVerdict hv = runLiftTest(heavy, plan, shortHold(), path);
+  EXPECT_FALSE(hv.held) << hv.reason;
+  EXPECT_NE(hv.failure, LiftFailure::SimulationFault) << hv.reason;
 }
 
 // Bad input: one Error naming the plan file and the field.
