@@ -25,15 +25,9 @@ namespace {
 
 constexpr double kG = 9.81;
 
-double uniform01(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
-double uniform(std::mt19937_64& rng, double lo, double hi) { return lo + (hi - lo) * uniform01(rng); }
-Eigen::Vector3d randomUnit(std::mt19937_64& rng) {
-  for (;;) {
-    const Eigen::Vector3d v(uniform(rng, -1, 1), uniform(rng, -1, 1), uniform(rng, -1, 1));
-    const double n = v.norm();
-    if (n > 1e-3 && n <= 1.0) return v / n;
-  }
-}
+using test::randomUnit;
+using test::uniform;
+using test::uniform01;
 
 Wrench force(const Eigen::Vector3d& f) {
   Wrench w = Wrench::Zero();

@@ -3,11 +3,26 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Core>
 #include <filesystem>
 #include <fstream>
+#include <random>
 #include <string>
 
 namespace graspsim::test {
+
+/// Uniform in [0, 1) from the top 53 bits of one generator output.
+inline double uniform01(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
+inline double uniform(std::mt19937_64& rng, double lo, double hi) { return lo + (hi - lo) * uniform01(rng); }
+
+/// Uniform direction on the unit sphere (rejection from the cube).
+inline Eigen::Vector3d randomUnit(std::mt19937_64& rng) {
+  for (;;) {
+    const Eigen::Vector3d v(uniform(rng, -1, 1), uniform(rng, -1, 1), uniform(rng, -1, 1));
+    const double n = v.norm();
+    if (n > 1e-3 && n <= 1.0) return v / n;
+  }
+}
 
 /// A path inside the repository.
 inline std::string sourcePath(const std::string& relative) { return std::string(GRASPSIM_SOURCE_DIR) + "/" + relative; }

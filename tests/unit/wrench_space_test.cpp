@@ -18,24 +18,17 @@
 #include "grasp/object_wrench_space.h"
 #include "grasp/wrench_space.h"
 
+#include "test_util.h"
+
 namespace graspsim {
 namespace {
 
 // ---------------------------------------------------------------------------------------------
 // Helpers
 
-/// Uniform in [0, 1) from the top 53 bits of one generator output.
-double uniform01(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
-double uniform(std::mt19937_64& rng, double lo, double hi) { return lo + (hi - lo) * uniform01(rng); }
-
-/// Uniform direction on the unit sphere (rejection from the cube).
-Eigen::Vector3d randomUnit(std::mt19937_64& rng) {
-  for (;;) {
-    const Eigen::Vector3d v(uniform(rng, -1, 1), uniform(rng, -1, 1), uniform(rng, -1, 1));
-    const double n = v.norm();
-    if (n > 1e-3 && n <= 1.0) return v / n;
-  }
-}
+using test::randomUnit;
+using test::uniform;
+using test::uniform01;
 
 Eigen::Isometry3d randomPose(std::mt19937_64& rng) {
   const Eigen::Vector3d axis = randomUnit(rng);
