@@ -174,6 +174,9 @@ LiftTrial::LiftTrial(const Scene& scene, const Plan& plan, const LiftTestOptions
     for (const auto& c : fingers_) so.active_joints.push_back(c.q);
   }
   sim_ = std::make_unique<Simulation>(scene, model_, so);
+  // Until the lift starts (and for a replay that stops before it) the rise is measured from
+  // where the object began.
+  z_obj_lift0_ = sim_->objectPose().translation().z();
   for (const PlanArm& arm : plan.arms) v_.planned_contacts += static_cast<int>(arm.grasp.contacts.size());
   if (v_.planned_contacts == 0) v_.planned_contacts = static_cast<int>(plan.grasp.contacts.size());
 }
