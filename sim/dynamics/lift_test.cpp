@@ -144,7 +144,6 @@ class LiftTrial {
 
   LiftVerdict v_;
   std::string phase_;
-  bool ok_ = true;
   bool closing_ = false;
   bool track_ = true;
   bool measure_hands_ = false;  ///< from the lift on
@@ -256,11 +255,10 @@ bool LiftTrial::advance() {
   if (opt_.observer) opt_.observer(*sim_, phase_);
   if (track_) {
     const Eigen::VectorXd q = sim_->jointPositions();
-    for (int qi : arm_q_) {
-      const double e = std::abs(q_cmd_[qi] - q[qi]);
-      v_.tracking_error_rad = std::max(v_.tracking_error_rad, e);
-      if (phase_ == "lift") v_.lift_tracking_error_rad = std::max(v_.lift_tracking_error_rad, e);
-    }
+    double e = 0.0;
+    for (int qi : arm_q_) e = std::max(e, std::abs(q_cmd_[qi] - q[qi]));
+    v_.tracking_error_rad = std::max(v_.tracking_error_rad, e);
+    if (phase_ == "lift") v_.lift_tracking_error_rad = std::max(v_.lift_tracking_error_rad, e);
   }
   if (measure_closing_)
     v_.closing_displacement_m =
@@ -589,6 +587,16 @@ RobustnessVerdict judgeRobustness(const Scene& scene, const Plan& plan, const Li
                    : held == 0                                   ? Robustness::Dropped
                                                                  : Robustness::Marginal;
   return out;
+}
+
+std::string robustnessToJson(const RobustnessVerdict& r, bool include_frames) {
+  nlohmann::ordered_json j = nlohmann::ordered_json::parse(verdictToJson(r.variants.front().second, include_frames));
+  nlohmann::ordered_json out;
+  out["verdict"] = toString(r.robustness);
+  for (const auto& [name, v] : r.variants)
+    out["variants"].push_back({{"variant", name}, {"held", v.held}, {"failure", toString(v.failure)}, {"reason", v.reason}});
+  j["robustness"] = out;
+  return j.dump(1);
 }
 
 std::string verdictToJson(const LiftVerdict& v, bool include_frames) {

@@ -195,6 +195,10 @@ struct RobustnessVerdict {
 RobustnessVerdict judgeRobustness(const Scene& scene, const Plan& plan, const LiftTestOptions& options = {},
                                   const std::string& where = "plan");
 
+/// The nominal variant's verdict (verdictToJson) with a "robustness" object: the answer and each
+/// variant's held, failure and reason.
+std::string robustnessToJson(const RobustnessVerdict& r, bool include_frames = false);
+
 /// Sets v.failure, v.failed_phase and v.reason from the measured figures of a finished replay
 /// (v.held, status, penetration, thrown, closing displacement, hand rise, drop time, rise, slip,
 /// rotation), in that order of precedence; `lift` is the scene's lift height.

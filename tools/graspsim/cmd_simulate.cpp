@@ -9,7 +9,6 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
-#include <nlohmann/json.hpp>
 #include <optional>
 
 #include "cli_util.h"
@@ -67,16 +66,7 @@ int runSimulate(const SimulateOptions& o) {
   std::optional<RobustnessVerdict> robust;
   if (o.robustness) robust = judgeRobustness(*scene, plan, lo, o.plan);
   const LiftVerdict v = robust ? robust->variants.front().second : runLiftTest(*scene, plan, lo, o.plan);
-  std::string json = verdictToJson(v);
-  if (robust) {
-    nlohmann::ordered_json j = nlohmann::ordered_json::parse(json);
-    nlohmann::ordered_json r;
-    r["verdict"] = toString(robust->robustness);
-    for (const auto& [name, rv] : robust->variants)
-      r["variants"].push_back({{"variant", name}, {"held", rv.held}, {"failure", toString(rv.failure)}, {"reason", rv.reason}});
-    j["robustness"] = r;
-    json = j.dump(1);
-  }
+  const std::string json = robust ? robustnessToJson(*robust) : verdictToJson(v);
 
   if (!o.out.empty()) {
     writeTextFile(verdict_file.string(), verdictWithPlan(json, o.plan, plan_text, plan.scene, plan.seed));
