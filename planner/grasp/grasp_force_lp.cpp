@@ -4,6 +4,7 @@
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <mutex>
@@ -175,6 +176,73 @@ GraspForceResult solveLocked(const GraspForceProblem& pr, const std::vector<Wren
   return out;
 }
 
+SqueezeResult squeezeLocked(const GraspForceProblem& pr, double max_contact_force) {
+  SqueezeResult out;
+  const int nc = static_cast<int>(pr.contacts.size());
+  const int nj = static_cast<int>(pr.joints.size());
+  out.torques.assign(nj, 0.0);
+  out.forces.assign(nc, Eigen::Vector3d::Zero());
+  if (nc < 2) return out;
+  const int m = pr.pyramid.mu == 0.0 ? 1 : pr.pyramid.sides;
+  const int n_lambda = nc * m;
+  std::vector<Eigen::Matrix3Xd> edges(nc);
+  for (int c = 0; c < nc; ++c) edges[c] = pyramidEdges(pr.contacts[c].contact, pr.pyramid);
+
+  std::unique_ptr<glp_prob, ProblemDeleter> P(glp_create_prob());
+  glp_prob* lp = P.get();
+  glp_set_obj_dir(lp, GLP_MAX);
+  // Rows: 6 balance, nj torque (in units of the grip: [0, 1]), nc contact force.
+  glp_add_rows(lp, 6 + nj + nc);
+  glp_add_cols(lp, n_lambda);
+  for (int i = 1; i <= 6; ++i) glp_set_row_bnds(lp, i, GLP_FX, 0.0, 0.0);
+  for (int j = 0; j < nj; ++j) glp_set_row_bnds(lp, 7 + j, GLP_DB, 0.0, 1.0);
+  for (int c = 0; c < nc; ++c) glp_set_row_bnds(lp, 7 + nj + c, GLP_UP, 0.0, max_contact_force);
+  std::vector<int> ia{0}, ja{0};
+  std::vector<double> ar{0.0};
+  auto put = [&](int row, int col, double v) {
+    if (std::abs(v) <= 1e-14) return;
+    ia.push_back(row);
+    ja.push_back(col);
+    ar.push_back(v);
+  };
+  Eigen::VectorXd coef(nj);
+  for (int c = 0; c < nc; ++c) {
+    const ForceContact& fc = pr.contacts[c];
+    const Eigen::Vector3d r = fc.contact.p - pr.com;
+    for (int k = 0; k < m; ++k) {
+      const int col = 1 + c * m + k;
+      glp_set_col_bnds(lp, col, GLP_LO, 0.0, 0.0);
+      // Each edge has unit normal part (pyramidEdges), so its weight is its normal force.
+      glp_set_obj_coef(lp, col, 1.0);
+      const Eigen::Vector3d e = edges[c].col(k);
+      const Eigen::Vector3d t = r.cross(e);
+      for (int i = 0; i < 3; ++i) put(1 + i, col, e[i]);
+      for (int i = 0; i < 3; ++i) put(4 + i, col, t[i]);
+      coef.setZero();
+      for (const auto& [j, Jcol] : fc.jacobian) coef[j] += pr.joints[j].direction * Jcol.dot(e) / pr.joints[j].max_effort;
+      for (int j = 0; j < nj; ++j) put(7 + j, col, coef[j]);
+      put(7 + nj + c, col, 1.0);
+    }
+  }
+  glp_load_matrix(lp, static_cast<int>(ia.size()) - 1, ia.data(), ja.data(), ar.data());
+  glp_scale_prob(lp, GLP_SF_AUTO);
+  glp_adv_basis(lp, 0);
+  glp_smcp parm;
+  glp_init_smcp(&parm);
+  parm.msg_lev = GLP_MSG_OFF;
+  parm.meth = GLP_PRIMAL;
+  // The same pivot bound as solveLocked's, for the same reason (a count, not a time).
+  parm.it_lim = 50 * (glp_get_num_rows(lp) + glp_get_num_cols(lp));
+  if (glp_simplex(lp, &parm) != 0 || glp_get_status(lp) != GLP_OPT) return out;
+  out.normal_force = glp_get_obj_val(lp);
+  if (!(out.normal_force > 1e-9)) return out;
+  out.found = true;
+  for (int j = 0; j < nj; ++j) out.torques[j] = std::clamp(glp_get_row_prim(lp, 7 + j), 0.0, 1.0) * pr.joints[j].max_effort;
+  for (int c = 0; c < nc; ++c)
+    for (int k = 0; k < m; ++k) out.forces[c] += std::max(0.0, glp_get_col_prim(lp, 1 + c * m + k)) * edges[c].col(k);
+  return out;
+}
+
 }  // namespace
 
 void validateGraspForceProblem(const GraspForceProblem& pr, const std::vector<Wrench>& wrenches) {
@@ -211,6 +279,20 @@ GraspForceResult solveGraspForces(const GraspForceProblem& problem, const std::v
   const std::lock_guard<std::mutex> lock(sharedEnvironmentMutex());
   glp_term_out(GLP_OFF);
   return solveLocked(problem, wrenches);
+}
+
+SqueezeResult balancedSqueeze(const GraspForceProblem& problem, double max_contact_force) {
+  validateGraspForceProblem(problem, {});
+  if (!(std::isfinite(max_contact_force) && max_contact_force > 0.0))
+    throw Error("grasp force problem", "max_contact_force: must be finite and > 0");
+  if (glpkHasThreadLocalEnvironment()) {
+    static thread_local GlpkThreadEnvironment environment;
+    (void)environment;
+    return squeezeLocked(problem, max_contact_force);
+  }
+  const std::lock_guard<std::mutex> lock(sharedEnvironmentMutex());
+  glp_term_out(GLP_OFF);
+  return squeezeLocked(problem, max_contact_force);
 }
 
 }  // namespace graspsim

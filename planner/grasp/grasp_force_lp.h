@@ -104,6 +104,30 @@ struct GraspForceResult {
   int stalled = 0;                  ///< wrenches whose simplex hit its pivot bound twice (judged not held: margin 0)
 };
 
+/// The squeeze a hand can hold an object with without pushing it: finger torques whose contact
+/// forces balance among themselves (no net wrench on the object), as large as the grip efforts
+/// allow. A hand closing with every motor saturated at its grip effort pushes the object toward
+/// its weaker side until the geometry balances the torques: ARMAR-III's four fingers press with
+/// four times the thumb's torque, and the lift test measured the cup pushed 9-14 mm (median)
+/// while the hand closed. A hand that regulates its grip (Lippiello et al.'s internal forces)
+/// presses with torques of this kind instead.
+///
+/// The LP, variables lambda >= 0 (problem.pyramid's edges per contact):
+///     maximise   sum lambda                      (the total normal force, N)
+///     subject to sum_ck lambda_ck G_ck = 0          (6 rows: balanced)
+///                0 <= d_j tau_j(lambda) <= tau_max_j (per joint, whatever problem.bound says:
+///                                                    a squeeze presses, it never pulls)
+///                sum_k lambda_ck <= max_contact_force (per contact; bounds a palm pressed
+///                                                    against another palm)
+struct SqueezeResult {
+  bool found = false;               ///< false: no balanced squeeze with any normal force (e.g. one contact)
+  std::vector<double> torques;      ///< per problem joint: d_j tau_j in [0, max_effort_j] (closing-positive)
+  std::vector<Eigen::Vector3d> forces;  ///< per contact, on the object [N, frame O]
+  double normal_force = 0.0;        ///< N, the sum over the contacts
+};
+
+SqueezeResult balancedSqueeze(const GraspForceProblem& problem, double max_contact_force = 1000.0);
+
 /// Throws graspsim::Error for a bad problem: invalid pyramid, non-finite or zero-length contact
 /// data, a joint index out of range, a joint whose max_effort is not finite and > 0 or whose
 /// direction is not +-1, a non-finite wrench.

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <map>
 #include <memory>
 #include <set>
 
@@ -12,6 +13,8 @@
 #include "control/retime.h"
 #include "core/error.h"
 #include "core/math.h"
+#include "grasp/lift_criterion.h"
+#include "render/plan_overlays.h"
 #include "robot/kinematics.h"
 
 namespace graspsim {
@@ -26,7 +29,8 @@ struct FingerCommand {
   double open = 0.0;    ///< preshape value
   double closed = 0.0;  ///< planned closed value (contact)
   double target = 0.0;  ///< closed + squeeze margin
-  double effort = 0.0;
+  double effort = 0.0;   ///< while closing to the contact
+  double squeeze = 0.0;  ///< from the squeeze on
   bool limp = false;
 };
 
@@ -60,6 +64,7 @@ class LiftTrial {
 
   void setUpArms(const std::string& where);
   void setUpFingers();
+  void balanceSqueeze(const std::string& where);
 
   bool approach();
   bool close();
@@ -89,7 +94,7 @@ class LiftTrial {
         continue;
       }
       const double a = c.*from, b = c.*to;
-      sim_->setJointTarget(c.q, a + s * (b - a), sdot * (b - a), c.effort, 0.2);
+      sim_->setJointTarget(c.q, a + s * (b - a), sdot * (b - a), squeezing_ ? c.squeeze : c.effort, 0.2);
     }
   }
   /// The finger targets move from one set of values to the other so that every joint arrives at
@@ -145,6 +150,7 @@ class LiftTrial {
   LiftVerdict v_;
   std::string phase_;
   bool closing_ = false;
+  bool squeezing_ = false;
   bool track_ = true;
   bool measure_hands_ = false;  ///< from the lift on
   double next_record_ = 0.0;
@@ -166,6 +172,8 @@ LiftTrial::LiftTrial(const Scene& scene, const Plan& plan, const LiftTestOptions
   qd_cmd_ = Eigen::VectorXd::Zero(model_.nq());
   setUpArms(where);
   setUpFingers();
+  v_.squeeze = toString(opt.squeeze);
+  if (opt.squeeze == SqueezeMode::Balanced) balanceSqueeze(where);
   SimOptions so = opt.sim;
   so.q_initial = q_cmd_;
   if (opt.lock_unused_joints) {
@@ -244,8 +252,55 @@ void LiftTrial::setUpFingers() {
         }
         if (opt_.mutation == HandMutation::Open) c.closed = c.target = c.open;
         if (opt_.mutation == HandMutation::OneFinger && static_cast<int>(f) != opt_.active_finger) c.limp = true;
+        c.squeeze = c.effort;
         fingers_.push_back(c);
       }
+  }
+}
+
+// The balanced squeeze for the planned contacts at the planned grasp configuration (lift_test.h,
+// phase 2). One hand only: the hands of a bimanual grasp press against each other through the
+// object and the position-controlled arms hold them apart, so neither hand pushes the object
+// away; balancing the union of both hands' contacts measured worse (lift_test.h). The hand
+// mutations of the negative tests keep the full grip: they ask whether a broken grasp can hold
+// at all.
+void LiftTrial::balanceSqueeze(const std::string& where) {
+  if (opt_.mutation != HandMutation::None) return;
+  if (hands_.size() > 1) {
+    v_.squeeze = "saturated (bimanual)";
+    return;
+  }
+  if (!(opt_.squeeze_floor >= 0.0 && opt_.squeeze_floor <= 1.0))
+    throw Error("squeeze_floor", "must be in [0, 1], got " + fmt(opt_.squeeze_floor));
+  const LiftCriterion criterion(scene_);
+  const Eigen::VectorXd q_grasp = render::planConfiguration(scene_, plan_, render::PlanState::Grasp, where);
+  std::vector<LiftHand> hands;
+  for (std::size_t i = 0; i < hands_.size(); ++i) {
+    const auto& planned = plan_.arms[i].grasp.contacts.empty() ? plan_.grasp.contacts : plan_.arms[i].grasp.contacts;
+    LiftHand& hand = hands.emplace_back(LiftHand{hands_[i], q_grasp, {}});
+    for (const PlanContact& pc : planned) {
+      GraspContactPoint c;
+      c.link = model_.findLink(pc.link);  // -1 (no finger chain: a palm) if the plan names none
+      c.p_W = pc.p;
+      c.n_W = pc.n;
+      hand.contacts.push_back(c);
+    }
+  }
+  // Within the efforts this replay closes with (the hand description's grip, or the override).
+  GraspForceProblem problem = criterion.problem(hands);
+  for (ForceJoint& j : problem.joints)
+    for (const FingerCommand& c : fingers_)
+      if (jointOf(c.q).name == j.name) j.max_effort = c.effort;
+  const SqueezeResult squeeze = balancedSqueeze(problem);
+  if (!squeeze.found) {
+    v_.squeeze = "saturated (no balanced squeeze for the planned contacts)";
+    return;
+  }
+  std::map<std::string, double> torque;
+  for (std::size_t j = 0; j < problem.joints.size(); ++j) torque[problem.joints[j].name] = squeeze.torques[j];
+  for (FingerCommand& c : fingers_) {
+    const auto it = torque.find(jointOf(c.q).name);
+    c.squeeze = std::max(it != torque.end() ? it->second : 0.0, opt_.squeeze_floor * c.effort);
   }
 }
 
@@ -343,15 +398,18 @@ bool LiftTrial::ramp(double FingerCommand::*from, double FingerCommand::*to) {
 }
 
 // 2. Close: to the planned closed values, every joint arriving at the same time (the contacts
-//    form together, as planned, instead of the first finger pushing the object away); then on
-//    by the squeeze margin, where the stalled motors saturate at the grip torque.
+//    form together, as planned, instead of the first finger pushing the object away), at the
+//    full grip effort; then on by the squeeze margin, where the stalled motors saturate at their
+//    squeeze efforts (balanced or the full grip, lift_test.h).
 bool LiftTrial::close() {
   beginPhase("close");
   closing_ = true;
   track_ = false;  // the arm holds still; contact forces on the hand are not tracking error
   X_WO_close_ = sim_->objectPose();
   measure_closing_ = true;
-  return ramp(&FingerCommand::open, &FingerCommand::closed) && ramp(&FingerCommand::closed, &FingerCommand::target);
+  if (!ramp(&FingerCommand::open, &FingerCommand::closed)) return false;
+  squeezing_ = true;
+  return ramp(&FingerCommand::closed, &FingerCommand::target);
 }
 
 // 3. Settle.
@@ -558,6 +616,20 @@ LiftVerdict runLiftTest(const Scene& scene, const Plan& plan, const LiftTestOpti
   return v;
 }
 
+const char* toString(SqueezeMode mode) {
+  switch (mode) {
+    case SqueezeMode::Balanced: return "balanced";
+    case SqueezeMode::Saturated: return "saturated";
+  }
+  return "?";
+}
+
+SqueezeMode squeezeModeFromName(const std::string& name, const std::string& where) {
+  for (SqueezeMode m : {SqueezeMode::Balanced, SqueezeMode::Saturated})
+    if (name == toString(m)) return m;
+  throw Error(where, "unknown squeeze '" + name + "' (expected balanced or saturated)");
+}
+
 const char* toString(Robustness r) {
   switch (r) {
     case Robustness::Held: return "held";
@@ -619,6 +691,7 @@ std::string verdictToJson(const LiftVerdict& v, bool include_frames) {
   j["failed_phase"] = v.failed_phase;
   j["planned_contacts"] = v.planned_contacts;
   j["closing_displacement_m"] = v.closing_displacement_m;
+  j["squeeze"] = v.squeeze;
   j["hand_rise_m"] = v.hand_rise_m;
   j["hand_rise_commanded_m"] = v.hand_rise_commanded_m;
   j["lift_tracking_error_rad"] = v.lift_tracking_error_rad;

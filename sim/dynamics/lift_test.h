@@ -32,6 +32,24 @@
 //     the joint's URDF effort. A finger joint with neither is an error.
 //     LiftVerdict::grip_force_n reports the measured sum of hand -> object normal forces
 //     during the hold.
+//     The squeeze (`squeeze`): the fingers reach their planned contacts together, at full grip
+//     effort, which keeps the object caged; from there on each motor's effort is where a real
+//     hand's grasp force controller would put it. SqueezeMode::Balanced (the default): the
+//     torques of balancedSqueeze (grasp/grasp_force_lp.h) for the planned contacts — contact
+//     forces that cancel on the object, as large as the grip efforts allow — and
+//     `squeeze_floor` (3 %) of the grip effort for a joint that carries no planned contact, so
+//     that it still closes onto the object without pushing it. A hand whose planned contacts
+//     admit no balanced squeeze, and SqueezeMode::Saturated, press with the full grip effort at
+//     every joint: ARMAR-III's four fingers then push against one thumb with four times its
+//     torque. Measured on 36 lift-criterion plans (kitchen_drawer_cup, reference_can,
+//     compare_free, seeds 1-12): the object's displacement while closing (median)
+//     9.1 / 11.8 / 14.0 mm saturated, 1.7 / 2.5 / 3.8 mm balanced; held 33 -> 34 of 36. With a
+//     10 % floor 2.1 / 3.0 / 4.2 mm, 30 %: 4.2 / 9.6 / 7.1 mm (and 33 held). The Panda-like
+//     gripper's two equal pads are balanced either way (panda_table_mug: 0.1 mm, 4 of 8 held
+//     in both modes). Bimanual grasps squeeze saturated: their hands press against each other
+//     through the object while the arms hold them apart. Balancing the union of both hands'
+//     contacts instead moved the wok 1.4 mm instead of 12.9 mm (median, seeds 1-8) but held 2
+//     of 8 instead of 4: less grip for a 1.2 kg load.
 //  3. settle   — `settle_time` with everything held.
 //  4. lift     — the hands' GCPs move up along world z by the scene's lift height with a
 //     trapezoidal speed profile (<= `lift_speed` = 0.1 m/s) through the arm Jacobian (damped
@@ -72,6 +90,16 @@ enum class HandMutation {
               ///< preshape through the approach and are limp (no motor) from the close on
 };
 
+/// How the finger motors press once the fingers have reached their planned contacts (phase 2).
+enum class SqueezeMode {
+  Balanced,   ///< balancedSqueeze's torques for the planned contacts of a one-hand grasp (the
+              ///< default); bimanual grasps squeeze saturated (phase 2)
+  Saturated,  ///< every finger joint at its full grip effort
+};
+const char* toString(SqueezeMode mode);  ///< "balanced", "saturated"
+/// The mode named by toString; throws Error(where, ...) for another name.
+SqueezeMode squeezeModeFromName(const std::string& name, const std::string& where);
+
 struct LiftTestOptions {
   SimOptions sim;
   bool lock_unused_joints = true;   ///< joints outside the plan's groups and hands are locked
@@ -80,6 +108,10 @@ struct LiftTestOptions {
   /// Set: this effort for every finger joint instead of the hand description's grip (N m
   /// revolute, N prismatic; > 0), capped at the joint's URDF effort. For sensitivity studies.
   std::optional<double> grip_effort;
+  SqueezeMode squeeze = SqueezeMode::Balanced;
+  /// Balanced: the effort of a finger joint that carries no planned contact (and the least of
+  /// any), as a fraction of its grip effort, in [0, 1].
+  double squeeze_floor = 0.03;
   double squeeze_margin = 0.3;             ///< rad past the planned closed value (revolute fingers)
   /// m past the planned closed value (prismatic fingers): 1 cm asks the motor for
   /// kp * 0.01 m / dt = 2 m/s, ten times the fingers' speed, so it stays saturated at the grip
@@ -162,6 +194,9 @@ struct LiftVerdict {
   int hand_contacts = 0;              ///< hand-object contact points after settling
   int planned_contacts = 0;           ///< the contacts the planner scored (all hands)
   double closing_displacement_m = 0;  ///< largest object displacement from the close start to the settle end
+  /// The squeeze the replay used: "balanced", "saturated", or "saturated (...)" when a hand's
+  /// planned contacts admit no balanced squeeze.
+  std::string squeeze;
   double hand_rise_m = 0.0;           ///< rise of the lowest hand's GCP over the lift (measured)
   double hand_rise_commanded_m = 0.0; ///< the same at the commanded configuration
   double lift_tracking_error_rad = 0; ///< max |commanded - measured| of the arm joints during the lift

@@ -32,9 +32,14 @@ const Fixture& sprayBottle() {
   return f;
 }
 
-/// The unmodified replay, run once and shared by the tests that look at it.
+/// The unmodified replay with every finger motor saturated at its grip (SqueezeMode::Saturated,
+/// the figures below were measured so), run once and shared by the tests that look at it.
 const LiftVerdict& heldRun() {
-  static const LiftVerdict v = runLiftTest(*sprayBottle().scene, sprayBottle().plan);
+  static const LiftVerdict v = [] {
+    LiftTestOptions o;
+    o.squeeze = SqueezeMode::Saturated;
+    return runLiftTest(*sprayBottle().scene, sprayBottle().plan, o);
+  }();
   return v;
 }
 
@@ -81,9 +86,28 @@ TEST(LiftTest, PlannedGraspHolds) {
   for (std::size_t i = 0; i < phases.size(); ++i) EXPECT_EQ(v.phases[i].first, phases[i]);
 }
 
+// The same bottle with the default, balanced squeeze (lift_test.h): the closing fingers move it
+// 1.4 mm instead of 21.7 mm, with a quarter of the saturated grip (26.5 N against 105 N, measured;
+// 16 N of friction at mu = 0.6 against the 2.9 N weight). It holds; early in the lift the bottle
+// settles upward in the hand by about 1 cm (rise 0.111 m for the hand's 0.100 m), where the
+// 13 real contact points balance rather than the 5 planned ones, and then stays (hold slip 2.4 mm).
+TEST(LiftTest, PlannedGraspHoldsWithTheBalancedSqueeze) {
+  LiftTestOptions o;
+  o.hold_time = 1.0;
+  const LiftVerdict v = runLiftTest(*sprayBottle().scene, sprayBottle().plan, o);
+  EXPECT_EQ(v.squeeze, "balanced");
+  EXPECT_TRUE(v.held) << v.reason;
+  EXPECT_LT(v.closing_displacement_m, 0.004);
+  EXPECT_LT(v.slip_m, 0.02);
+  EXPECT_GT(v.grip_force_n, 0.3 * 9.81);
+  EXPECT_LT(v.max_penetration_m, 0.002);
+}
+
 // Determinism: a fresh world, the same plan, the same final object pose to the last bit.
 TEST(LiftTest, SamePlanSameVerdictAndPose) {
-  const LiftVerdict again = runLiftTest(*sprayBottle().scene, sprayBottle().plan);
+  LiftTestOptions o;
+  o.squeeze = SqueezeMode::Saturated;  // heldRun's
+  const LiftVerdict again = runLiftTest(*sprayBottle().scene, sprayBottle().plan, o);
   EXPECT_EQ(again.held, heldRun().held);
   EXPECT_EQ(again.final_object_pose.matrix(), heldRun().final_object_pose.matrix());
   EXPECT_EQ(again.slip_m, heldRun().slip_m);
@@ -131,6 +155,7 @@ TEST(LiftTest, RobustnessTellsRobustFromMarginalGrasps) {
   EXPECT_EQ(robust.robustness, Robustness::Held);
 
   o.grip_effort = 0.5;
+  o.squeeze = SqueezeMode::Saturated;  // the push that makes it marginal is the saturated squeeze's
   const RobustnessVerdict bottle = judgeRobustness(*sprayBottle().scene, sprayBottle().plan, o);
   ASSERT_EQ(bottle.variants.size(), 4u);
   EXPECT_EQ(bottle.variants[0].first, "nominal");
@@ -281,17 +306,46 @@ TEST(LiftTest, DrawerCupPlannedGraspHolds) {
   LiftTestOptions open = shortHold();
   open.mutation = HandMutation::Open;
   EXPECT_FALSE(runLiftTest(*scene, plan, open, path).held);
-  // The cup made 100x heavier (20 kg, 196 N): the hand squeezes it with ~130 N in all
-  // (measured, grip_force_n), so friction can carry at most 0.6 * 130 N = 78 N, and no contact
-  // is under the rim to carry it by its normal force. (20x, 39 N, holds: that is within the
-  // grip.) One finger with the others limp is no negative case here: the limp fingers are
-  // pushed onto their open stops, which then oppose the active finger like a jaw, and the cup
-  // held with the thumb, index, middle or ring finger alone (only the pinky alone dropped it).
+  // The balanced squeeze (lift_test.h) keeps the cup where the planner scored it.
+  EXPECT_EQ(v.squeeze, "balanced");
+  EXPECT_LT(v.closing_displacement_m, 0.004);
+  // The cup made 20x heavier (4 kg, 39 N): the balanced squeeze presses with ~74 N in all
+  // (measured, grip_force_n), so friction can carry at most 0.6 * 74 N = 44 N, and only if every
+  // contact pressed horizontally and opposed; they do not, and no contact is under the rim.
   Scene heavy = *scene;
-  heavy.object.mass *= 100.0;
+  heavy.object.mass *= 20.0;
   const LiftVerdict hv = runLiftTest(heavy, plan, shortHold(), path);
   EXPECT_FALSE(hv.held) << hv.reason;
   EXPECT_NE(hv.failure, LiftFailure::SimulationFault) << hv.reason;
+  // mu = 0.05: friction cones of 2.9 deg half-angle cannot hold the cup's 2 N with 74 N of squeeze
+  // (at most 0.05 * 74 N = 3.7 N if all of it were opposed and horizontal, which it is not).
+  Scene slick = *scene;
+  slick.object.friction = 0.05;
+  const LiftVerdict sv = runLiftTest(slick, plan, shortHold(), path);
+  EXPECT_FALSE(sv.held) << sv.reason;
+  EXPECT_NE(sv.failure, LiftFailure::SimulationFault) << sv.reason;
+  // One finger with the others limp is no negative case here: the limp fingers are pushed onto
+  // their open stops, which then oppose the active finger like a jaw, and the cup held with the
+  // thumb, index, middle or ring finger alone (only the pinky alone dropped it).
+}
+
+// The balanced squeeze against the saturated one on the same drawer plan: every motor at its
+// full grip pushes the cup toward the thumb (four fingers against one), measured 9.9 mm; the
+// balanced torques 1.8 mm. Both hold.
+TEST(LiftTest, BalancedSqueezePushesTheCupLessThanSaturatedMotors) {
+  const std::string path = test::sourcePath("tests/physics/data/kitchen_drawer_cup.plan.json");
+  const auto scene = loadScene(test::sourcePath("scenes/kitchen_drawer_cup.yaml"));
+  const Plan plan = loadPlan(path);
+  LiftTestOptions saturated = shortHold();
+  saturated.squeeze = SqueezeMode::Saturated;
+  const LiftVerdict b = runLiftTest(*scene, plan, shortHold(), path);
+  const LiftVerdict s = runLiftTest(*scene, plan, saturated, path);
+  EXPECT_EQ(s.squeeze, "saturated");
+  EXPECT_TRUE(b.held) << b.reason;
+  EXPECT_TRUE(s.held) << s.reason;
+  EXPECT_LT(b.closing_displacement_m, 0.5 * s.closing_displacement_m);
+  // Less grip, not none: the balanced torques saturate at least one joint of every pressing chain.
+  EXPECT_GT(b.grip_force_n, 0.3 * s.grip_force_n);
 }
 
 // Bad input: one Error naming the plan file and the field.

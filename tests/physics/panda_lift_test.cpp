@@ -75,5 +75,30 @@ TEST(PandaLiftTest, GripBelowFrictionThresholdDrops) {
   EXPECT_LT(v.rise_m, 0.05);
 }
 
+// 20x heavier (5 kg, 49 N against 2 x 0.6 x 20 N = 24 N of friction at most): stays on the table.
+TEST(PandaLiftTest, TwentyTimesHeavierDrops) {
+  const PandaFixture& f = mugPinch();
+  Scene heavy = *f.scene;
+  heavy.object.mass *= 20.0;
+  LiftTestOptions o;
+  o.hold_time = 1.0;
+  const LiftVerdict v = runLiftTest(heavy, f.plan, o);
+  EXPECT_FALSE(v.held) << v.reason;
+  EXPECT_LT(v.rise_m, 0.05);
+  EXPECT_NE(v.failure, LiftFailure::SimulationFault) << v.reason;
+}
+
+// mu = 0.05: 2 x 0.05 x 20 N = 2 N of friction against the 2.6 N of weight and lift.
+TEST(PandaLiftTest, NearlyFrictionlessDrops) {
+  const PandaFixture& f = mugPinch();
+  Scene slick = *f.scene;
+  slick.object.friction = 0.05;
+  LiftTestOptions o;
+  o.hold_time = 1.0;
+  const LiftVerdict v = runLiftTest(slick, f.plan, o);
+  EXPECT_FALSE(v.held) << v.reason;
+  EXPECT_NE(v.failure, LiftFailure::SimulationFault) << v.reason;
+}
+
 }  // namespace
 }  // namespace graspsim

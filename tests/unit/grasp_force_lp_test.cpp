@@ -97,6 +97,77 @@ TEST(GraspForceLp, WeakestFingerDecides) {
   EXPECT_NEAR(solveGraspForces(pr, {force(Eigen::Vector3d(0, 0, -W))}).margin, 2 * 0.5 * 4.0 / W, 1e-6);
 }
 
+/// The net wrench of contact forces about `com`.
+Wrench netWrench(const GraspForceProblem& pr, const std::vector<Eigen::Vector3d>& f) {
+  Wrench w = Wrench::Zero();
+  for (std::size_t c = 0; c < f.size(); ++c) {
+    w.head<3>() += f[c];
+    w.tail<3>() += (pr.contacts[c].contact.p - pr.com).cross(f[c]);
+  }
+  return w;
+}
+
+// Balanced squeeze of a pinch whose fingers differ (10 N and 4 N): the normal forces must be
+// equal (x balance), so the weaker finger saturates and the stronger presses only as hard:
+// 4 N each, 8 N in all, no net wrench.
+TEST(GraspForceLp, BalancedSqueezeMatchesTheWeakerFinger) {
+  GraspForceProblem pr = pinch(0.5, 10.0);
+  pr.joints[1].max_effort = 4.0;
+  const SqueezeResult r = balancedSqueeze(pr);
+  ASSERT_TRUE(r.found);
+  EXPECT_NEAR(r.normal_force, 8.0, 1e-6);
+  ASSERT_EQ(r.torques.size(), 2u);
+  EXPECT_NEAR(r.torques[0], 4.0, 1e-6);
+  EXPECT_NEAR(r.torques[1], 4.0, 1e-6);
+  EXPECT_LT(netWrench(pr, r.forces).norm(), 1e-6);
+}
+
+// Three fingers against one thumb, every joint with the same grip (1 N, prismatic along x):
+// saturating all four would push the object toward the thumb with 3 N - 1 N. Balanced, the
+// fingers together press exactly as hard as the thumb, which saturates: 2 N of normal force in
+// all, the fingers' torques summing to 1 N, each within [0, 1], and the torque about z balanced
+// too (the fingers sit at y = -d, 0, +d).
+TEST(GraspForceLp, BalancedSqueezeOfThreeFingersAgainstOneThumb) {
+  const double a = 0.03, d = 0.02;
+  GraspForceProblem pr;
+  pr.pyramid = {0.5, 8};
+  ForceContact thumb;
+  thumb.contact = {Eigen::Vector3d(-a, 0, 0), Eigen::Vector3d(-1, 0, 0), Eigen::Vector3d(0, 0, 1)};
+  thumb.jacobian = {{0, Eigen::Vector3d(1, 0, 0)}};
+  pr.joints = {{"thumb", 1.0, 1.0}};
+  pr.contacts = {thumb};
+  for (int k = 0; k < 3; ++k) {
+    ForceContact f;
+    f.contact = {Eigen::Vector3d(a, (k - 1) * d, 0), Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(0, 0, 1)};
+    f.jacobian = {{k + 1, Eigen::Vector3d(-1, 0, 0)}};
+    pr.joints.push_back({"finger" + std::to_string(k), 1.0, 1.0});
+    pr.contacts.push_back(f);
+  }
+  const SqueezeResult r = balancedSqueeze(pr);
+  ASSERT_TRUE(r.found);
+  EXPECT_NEAR(r.normal_force, 2.0, 1e-6);
+  EXPECT_NEAR(r.torques[0], 1.0, 1e-6);
+  EXPECT_NEAR(r.torques[1] + r.torques[2] + r.torques[3], 1.0, 1e-6);
+  for (double t : r.torques) {
+    EXPECT_GE(t, -1e-9);
+    EXPECT_LE(t, 1.0 + 1e-9);
+  }
+  EXPECT_LT(netWrench(pr, r.forces).norm(), 1e-6);
+}
+
+// Nothing balances a single contact, nor two contacts pushing the same way: no squeeze.
+TEST(GraspForceLp, BalancedSqueezeNeedsOpposingContacts) {
+  GraspForceProblem one = pinch(0.5, 10.0);
+  one.contacts.pop_back();
+  EXPECT_FALSE(balancedSqueeze(one).found);
+  GraspForceProblem same = pinch(0.5, 10.0);
+  same.contacts[1].contact.n = Eigen::Vector3d(1, 0, 0);
+  same.contacts[1].contact.p = Eigen::Vector3d(0.03, 0.01, 0);
+  same.contacts[1].jacobian = {{1, Eigen::Vector3d(-1, 0, 0)}};
+  EXPECT_FALSE(balancedSqueeze(same).found);
+  EXPECT_THROW(balancedSqueeze(pinch(0.5, 10.0), 0.0), Error);
+}
+
 // One contact cannot hold a weight it does not lie under, nor a tilted load even when it does:
 // a force off the line through the CoM leaves a torque. (Directly below the CoM it carries the
 // vertical weight, as a tray does.)

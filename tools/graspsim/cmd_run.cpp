@@ -34,6 +34,7 @@ struct RunOptions {
   long iterations = 0;
   FrameOutput frames;
   std::string criterion = "force-closure";
+  std::string squeeze = toString(LiftTestOptions{}.squeeze);
 };
 
 /// The plan in one picture: the grasp with tree, approach movements, paths, friction cones and
@@ -55,6 +56,7 @@ void writeSummary(const Scene& scene, const Plan& plan, const RunOptions& o, con
 
 int runRun(const RunOptions& o) {
   requireSeconds("--timeout", o.timeout, kMaxPlanningSeconds);
+  const SqueezeMode squeeze = squeezeModeFromName(o.squeeze, "--squeeze");
   if (o.iterations < 0) throw Error("--iterations", "must be >= 0 (0: unlimited)");
   if (o.timeout == 0.0 && o.iterations == 0) throw Error("--timeout", "0 needs an --iterations budget");
   if (!(o.min_quality >= 0.0) || !std::isfinite(o.min_quality)) throw Error("--min-quality", "must be a finite number >= 0");
@@ -93,6 +95,7 @@ int runRun(const RunOptions& o) {
   if (!problems.empty()) return 1;
 
   LiftTestOptions lift;
+  lift.squeeze = squeeze;
   if (!o.frames.dir.empty()) lift.record_interval = 1.0 / o.frames.fps;
   const LiftVerdict v = runLiftTest(*scene, plan, lift, plan_file);
   writeTextFile(verdict_file, verdictWithPlan(verdictToJson(v), plan_file, plan_text, plan.scene, plan.seed));
@@ -118,6 +121,7 @@ void addRunCommand(CLI::App& root, int& exit_code) {
       ->check(CLI::IsMember({"force-closure", "lift"}))
       ->capture_default_str();
   sub->add_option("--out", o->out, "Output directory")->capture_default_str();
+  addSqueezeOption(*sub, o->squeeze);
   addFrameOptions(*sub, o->frames);
   sub->add_option("--summary", o->summary, "Render the plan with its search overlays into FILE.png");
   sub->callback([o, &exit_code] { exit_code = runRun(*o); });

@@ -31,6 +31,7 @@ struct SimulateOptions {
   double hold_time = LiftTestOptions{}.hold_time;
   double record_interval = 1.0 / 30.0;
   std::string preshape;
+  std::string squeeze = toString(LiftTestOptions{}.squeeze);
   FrameOutput frames;
 };
 
@@ -39,6 +40,7 @@ int runSimulate(const SimulateOptions& o) {
   if (o.grip_effort && !(std::isfinite(*o.grip_effort) && *o.grip_effort > 0.0))
     throw Error("--grip-effort", "must be a finite number > 0");
   requireSeconds("--hold", o.hold_time, kMaxSimulatedSeconds);
+  const SqueezeMode squeeze = squeezeModeFromName(o.squeeze, "--squeeze");
   // Bullet's contacts need a step well below the fingers' contact time scale; 10 ms is where
   // the finger contacts of the test scenes stop resolving, 10 us makes a replay take hours.
   if (!(o.dt >= 1e-5 && o.dt <= 1e-2)) throw Error("--dt", "must be within [1e-5, 0.01] s");
@@ -61,6 +63,7 @@ int runSimulate(const SimulateOptions& o) {
   lo.grip_effort = o.grip_effort;
   lo.hold_time = o.hold_time;
   lo.preshape = o.preshape;
+  lo.squeeze = squeeze;
   lo.sim.time_step = o.dt;
   lo.record_interval = !o.frames.dir.empty() ? 1.0 / o.frames.fps : (o.out.empty() ? 0.0 : o.record_interval);
   std::optional<RobustnessVerdict> robust;
@@ -112,6 +115,7 @@ void addSimulateCommand(CLI::App& root, int& exit_code) {
                 "Also replay with the object's friction x0.8 and x1.2 and with half the time step: held (all hold), "
                 "marginal (some do) or dropped (none do); exit 0 only when all hold");
   sub->add_option("--preshape", o->preshape, "Hand preshape during the approach (default: the plan's, else the hand's first)");
+  addSqueezeOption(*sub, o->squeeze);
   addFrameOptions(*sub, o->frames);
   sub->callback([o, &exit_code] { exit_code = runSimulate(*o); });
 }

@@ -12,6 +12,13 @@
 
 namespace graspsim::cli {
 
+void addSqueezeOption(CLI::App& sub, std::string& squeeze) {
+  sub.add_option("--squeeze", squeeze,
+                 "How the fingers press once they touch: balanced (contact forces that cancel on the object, as large as "
+                 "the grip allows) or saturated (every finger joint at its full grip effort)")
+      ->capture_default_str();
+}
+
 void addFrameOptions(CLI::App& sub, FrameOutput& f) {
   sub.add_option("--frames", f.dir, "Render the replay into DIR/frame_00000.png ...");
   sub.add_option("--fps", f.fps, "Frames per simulated second for --frames")->capture_default_str();

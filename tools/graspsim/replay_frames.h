@@ -17,6 +17,8 @@ struct FrameOutput {
   double fps = 30.0;            ///< frames per simulated second (the recording interval is 1 / fps)
 };
 
+/// --squeeze (the lift test's SqueezeMode by name) on a subcommand that replays plans.
+void addSqueezeOption(CLI::App& sub, std::string& squeeze);
 /// --frames, --fps, --camera, --video on a subcommand.
 void addFrameOptions(CLI::App& sub, FrameOutput& f);
 /// The scene camera `name`; throws Error naming --camera if the scene has none of that name.
