@@ -2,6 +2,7 @@
 add_library(graspsim_planner SHARED
   core/yaml_reader.cpp
   core/text_file.cpp
+  core/arguments.cpp
   geometry/mesh.cpp
   geometry/shape.cpp
   robot/robot_model.cpp
@@ -12,10 +13,12 @@ add_library(graspsim_planner SHARED
   collision/collision_world.cpp
   plan/plan.cpp
   plan/plan_check.cpp
+  plan/plan_validation.cpp
   motion/tree.cpp
   grasp/approach_sphere.cpp
   grasp/wrench_space.cpp
   grasp/object_wrench_space.cpp
+  grasp/contact_quality.cpp
   grasp/hand_closing.cpp
   grasp/contact_patch.cpp
   grasp/grasp_evaluation.cpp
@@ -27,6 +30,7 @@ add_library(graspsim_planner SHARED
   motion/path_pruning.cpp
   motion/simultaneous_motion.cpp
   planners/grasp_rrt.cpp
+  planners/plan_request.cpp
   planners/bimanual_grasp_rrt.cpp
   motion/ik.cpp
   motion/rrt_connect.cpp

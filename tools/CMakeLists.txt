@@ -14,7 +14,6 @@ add_executable(graspsim
   graspsim/cmd_run.cpp
   graspsim/replay_frames.cpp
   graspsim/bimanual_cli.cpp
-  graspsim/plan_checks_bimanual.cpp
   graspsim/cmd_grasps.cpp
   graspsim/cmd_reachability.cpp
   graspsim/baseline_cli.cpp

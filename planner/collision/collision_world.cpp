@@ -393,6 +393,18 @@ struct CollisionWorld::Impl {
   }
 };
 
+const char* toString(CollisionKind k) {
+  switch (k) {
+    case CollisionKind::None: return "none";
+    case CollisionKind::NotFinite: return "not_finite";
+    case CollisionKind::JointLimit: return "joint_limit";
+    case CollisionKind::Environment: return "environment";
+    case CollisionKind::Object: return "object";
+    case CollisionKind::Self: return "self";
+  }
+  return "?";
+}
+
 std::string CollisionReport::describe() const {
   switch (kind) {
     case CollisionKind::None: return "free";

@@ -28,6 +28,8 @@ struct CollisionOptions {
 };
 
 enum class CollisionKind { None, NotFinite, JointLimit, Environment, Object, Self };
+/// "none", "not_finite", "joint_limit", "environment", "object", "self" (as `graspsim check --json` writes it).
+const char* toString(CollisionKind kind);
 
 /// The outcome of a configuration check; names the first colliding pair.
 struct CollisionReport {

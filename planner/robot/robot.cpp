@@ -40,6 +40,34 @@ const HandSpec& Robot::requireHand(const std::string& name, const std::string& w
   throw Error(where, "unknown hand '" + name + "' (known: " + known + ")");
 }
 
+Eigen::VectorXd groupQueryConfiguration(const Robot& robot, const JointGroup& group, const std::vector<double>& values,
+                                        const std::string& where) {
+  const RobotModel& m = robot.model;
+  if (static_cast<int>(values.size()) != group.size())
+    throw Error(where, "group '" + group.name + "' has " + std::to_string(group.size()) + " joints, got " +
+                           std::to_string(values.size()) + " values");
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(m.nq());
+  for (int i = 0; i < m.nq(); ++i) {
+    const Joint& j = m.joints[m.q_joints[i]];
+    q[i] = std::clamp(0.0, j.lower, j.upper);
+  }
+  for (int i = 0; i < group.size(); ++i) {
+    const Joint& j = m.joints[group.joints[i]];
+    if (values[i] < j.lower || values[i] > j.upper)
+      throw Error(where, "value " + std::to_string(i + 1) + " (" + std::to_string(values[i]) + ") is outside the limits of " +
+                             j.name + " [" + std::to_string(j.lower) + ", " + std::to_string(j.upper) + "]");
+    q[group.q_indices[i]] = values[i];
+  }
+  return q;
+}
+
+int groupGcpFrame(const Robot& robot, const std::string& group, const std::string& where) {
+  for (const auto& h : robot.hands)
+    for (const auto& g : h.groups)
+      if (g == group) return h.gcp_frame;
+  throw Error(where, "group '" + group + "' belongs to no hand; name a frame with --frame");
+}
+
 std::string defaultHandsPath(const std::string& urdf_path) {
   namespace fs = std::filesystem;
   const fs::path p(urdf_path);

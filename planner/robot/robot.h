@@ -91,6 +91,16 @@ class Robot {
 /// robot's root and the hand's base link (another arm's joint, a finger joint).
 std::string groupMovesHand(const Robot& robot, const JointGroup& group, const HandSpec& hand);
 
+/// The configuration of a query about one group alone (`graspsim kinematics`): the group's joints
+/// at `values`, every other joint at 0 clamped into its limits. Throws Error naming `where` when
+/// the number of values is not the group's or a value lies outside its joint's limits.
+Eigen::VectorXd groupQueryConfiguration(const Robot& robot, const JointGroup& group, const std::vector<double>& values,
+                                        const std::string& where);
+
+/// The GCP frame of the (first) hand that owns the planning group `group`; throws Error naming
+/// `where` if the group belongs to no hand.
+int groupGcpFrame(const Robot& robot, const std::string& group, const std::string& where);
+
 /// Loads the URDF and the hand description. Throws Error naming the file and field.
 std::shared_ptr<const Robot> loadRobot(const std::string& urdf_path, const std::string& hands_path);
 

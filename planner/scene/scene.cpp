@@ -126,6 +126,16 @@ std::shared_ptr<const Robot> withUncheckedPairs(const Robot& robot, const YamlRe
 
 }  // namespace
 
+Eigen::VectorXd startWithGroupValues(const Scene& scene, const JointGroup& group, const std::vector<double>& values,
+                                     const std::string& where) {
+  if (static_cast<int>(values.size()) != group.size())
+    throw Error(where, "group '" + group.name + "' has " + std::to_string(group.size()) + " joints, got " +
+                           std::to_string(values.size()) + " values");
+  Eigen::VectorXd q = scene.q_start;
+  group.scatter(Eigen::Map<const Eigen::VectorXd>(values.data(), group.size()), q);
+  return q;
+}
+
 std::shared_ptr<const Scene> loadScene(const std::string& path) {
   const YamlReader root = YamlReader::load(path);
   root.allowKeys({"format", "name", "description", "robot", "environment", "object", "task", "cameras"});

@@ -68,6 +68,12 @@ struct Scene {
   int findBody(const std::string& name) const;
 };
 
+/// The scene's start configuration with `group`'s joints set to `values` (a check of one group's
+/// configuration: `graspsim check --group G --q ...`). Throws Error naming `where` when the
+/// number of values is not the group's.
+Eigen::VectorXd startWithGroupValues(const Scene& scene, const JointGroup& group, const std::vector<double>& values,
+                                     const std::string& where);
+
 /// Loads a scene file (and the robot it names). Throws Error naming the file and field.
 std::shared_ptr<const Scene> loadScene(const std::string& path);
 

@@ -19,7 +19,7 @@
 #include <nlohmann/json.hpp>
 #include <numeric>
 
-#include "baseline_cli.h"
+#include "planners/plan_request.h"
 #include "cli_util.h"
 #include "core/error.h"
 #include "ompl_log.h"
@@ -101,7 +101,7 @@ int runTable2Suite(const Table2Options& o) {
         } else {
           GraspRrtOptions common;
           common.timeout_s = o.timeout;
-          BaselineArgs args;
+          BaselinePlanArgs args;
           args.grasp_count = grasp_count;
           BaselineOptions b = baselineOptions(common, args);
           b.reachability = map;

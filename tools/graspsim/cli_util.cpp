@@ -21,22 +21,6 @@ void requireOutputDirectory(const std::string& file) {
   if (!std::filesystem::is_directory(dir, ec)) throw Error(file, "the directory " + dir.string() + " does not exist");
 }
 
-void requireSeconds(const std::string& option, double value, double max) {
-  if (!std::isfinite(value) || value < 0.0 || value > max) {
-    std::ostringstream m;
-    m << "must be a finite number of seconds in [0, " << max << "]";
-    throw Error(option, m.str());
-  }
-}
-
-void requireInRange(const std::string& option, double value, double lo, double hi) {
-  if (!std::isfinite(value) || value < lo || value > hi) {
-    std::ostringstream m;
-    m << "must be a finite number in [" << lo << ", " << hi << "]";
-    throw Error(option, m.str());
-  }
-}
-
 void makeOutputDirectory(const std::string& option, const std::string& dir) {
   namespace fs = std::filesystem;
   if (dir.empty()) throw Error(option, "empty directory name");

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "core/arguments.h"  // requireSeconds, requireInRange, kMaxPlanningSeconds, kMaxSimulatedSeconds
+
 namespace graspsim::cli {
 
 /// Parses "v1,v2,...": finite numbers; throws Error naming `option`.
@@ -20,14 +22,6 @@ nlohmann::json poseToJson(const Eigen::Isometry3d& X);  ///< position, quaternio
 /// Throws Error naming `file` when the directory it would be written into does not exist
 /// (checked before long work, so that nothing computed is lost).
 void requireOutputDirectory(const std::string& file);
-
-/// Time budgets and durations are bounded: a finite number of seconds in [0, max] (1e9 s would
-/// run until killed, inf or NaN would turn into nonsense counts). Throws Error naming `option`.
-inline constexpr double kMaxPlanningSeconds = 86400.0;  ///< one day
-inline constexpr double kMaxSimulatedSeconds = 600.0;   ///< ten minutes of simulated time
-void requireSeconds(const std::string& option, double value, double max);
-/// A finite number in [lo, hi]; throws Error naming `option`.
-void requireInRange(const std::string& option, double value, double lo, double hi);
 
 /// Creates an output directory (and its parents); throws Error naming `option` and the path
 /// when it cannot (a file in the way, no permission, an empty name), before any long work.

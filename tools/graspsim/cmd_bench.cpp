@@ -36,7 +36,7 @@ struct BenchOptions {
   int runs = 50;
   unsigned long long seed = 1;
   double timeout = 10.0, min_quality = 0.0, grasp_probability = 0.1;
-  BimanualCliOptions bimanual;
+  BimanualPlanArgs bimanual;
   std::string criterion = "force-closure";
 };
 

@@ -18,35 +18,18 @@ struct CheckOptions {
   bool json = false;
 };
 
-const char* kindName(CollisionKind k) {
-  switch (k) {
-    case CollisionKind::None: return "none";
-    case CollisionKind::NotFinite: return "not_finite";
-    case CollisionKind::JointLimit: return "joint_limit";
-    case CollisionKind::Environment: return "environment";
-    case CollisionKind::Object: return "object";
-    case CollisionKind::Self: return "self";
-  }
-  return "?";
-}
-
 int runCheck(const CheckOptions& o) {
   const auto scene = loadScene(o.scene);
   Eigen::VectorXd q = scene->q_start;
   if (!o.group.empty()) {
-    const JointGroup& group = scene->robot->requireGroup(o.group, "--group");
-    const std::vector<double> values = parseNumberList(o.q, "--q");
-    if (static_cast<int>(values.size()) != group.size())
-      throw Error("--q", "group '" + o.group + "' has " + std::to_string(group.size()) + " joints, got " +
-                             std::to_string(values.size()) + " values");
-    group.scatter(Eigen::Map<const Eigen::VectorXd>(values.data(), group.size()), q);
+    q = startWithGroupValues(*scene, scene->robot->requireGroup(o.group, "--group"), parseNumberList(o.q, "--q"), "--q");
   } else if (!o.q.empty()) {
     throw Error("--q", "needs --group");
   }
   CollisionWorld world(scene);
   const CollisionReport rep = world.check(q);
   if (o.json) {
-    nlohmann::json j = {{"valid", rep.valid}, {"kind", kindName(rep.kind)}, {"detail", rep.describe()}};
+    nlohmann::json j = {{"valid", rep.valid}, {"kind", toString(rep.kind)}, {"detail", rep.describe()}};
     if (!rep.valid) j["pair"] = {rep.first, rep.second};
     std::cout << j.dump(2) << '\n';
   } else {

@@ -23,35 +23,9 @@ int runKinematics(const KinematicsOptions& o) {
   const auto robot = loadRobot(o.robot, hands);
   const RobotModel& m = robot->model;
   const JointGroup& group = robot->requireGroup(o.group, "--group");
-  const std::vector<double> values = parseNumberList(o.q, "--q");
-  if (static_cast<int>(values.size()) != group.size())
-    throw Error("--q", "group '" + o.group + "' has " + std::to_string(group.size()) + " joints, got " +
-                           std::to_string(values.size()) + " values");
-
-  // Joints outside the group sit at 0 (clamped into their limits).
   RobotState state;
-  state.q = Eigen::VectorXd::Zero(m.nq());
-  for (int i = 0; i < m.nq(); ++i) {
-    const Joint& j = m.joints[m.q_joints[i]];
-    state.q[i] = std::clamp(0.0, j.lower, j.upper);
-  }
-  for (int i = 0; i < group.size(); ++i) {
-    const Joint& j = m.joints[group.joints[i]];
-    if (values[i] < j.lower || values[i] > j.upper)
-      throw Error("--q", "value " + std::to_string(i + 1) + " (" + std::to_string(values[i]) + ") is outside the limits of " +
-                             j.name + " [" + std::to_string(j.lower) + ", " + std::to_string(j.upper) + "]");
-    state.q[group.q_indices[i]] = values[i];
-  }
-
-  int frame = -1;
-  if (!o.frame.empty()) {
-    frame = requireFrame(m, o.frame, "--frame");
-  } else {
-    for (const auto& h : robot->hands)
-      for (const auto& g : h.groups)
-        if (g == o.group && frame < 0) frame = h.gcp_frame;
-    if (frame < 0) throw Error("--frame", "group '" + o.group + "' belongs to no hand; name a frame with --frame");
-  }
+  state.q = groupQueryConfiguration(*robot, group, parseNumberList(o.q, "--q"), "--q");
+  const int frame = o.frame.empty() ? groupGcpFrame(*robot, o.group, "--frame") : requireFrame(m, o.frame, "--frame");
   updateKinematics(m, Eigen::Isometry3d::Identity(), state);
   const Eigen::Isometry3d X_WF = framePose(m, state, frame);
   const Eigen::MatrixXd J = frameJacobian(m, state, group, frame);

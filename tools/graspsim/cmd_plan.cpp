@@ -15,56 +15,29 @@
 #include "bimanual_cli.h"
 #include "commands.h"
 #include "core/error.h"
-#include "planners/grasp_rrt.h"
+#include "planners/plan_request.h"
 #include "scene/scene.h"
 
 namespace graspsim::cli {
 namespace {
 
 struct PlanOptions {
-  std::string scene, out, planner = "grasp-rrt";
-  unsigned long long seed = 1;
-  GraspRrtOptions rrt;
-  BimanualCliOptions bimanual;
-  BaselineArgs baseline;
+  std::string scene, out;
+  PlanRequest request;  // planner, seed, options: planners/plan_request.h
   bool quiet = false;
   std::string criterion = "force-closure";
 };
 
-void validate(const PlanOptions& o) {
-  auto positive = [](double v, const char* name) {
-    if (!(v > 0.0) || !std::isfinite(v)) throw Error(name, "must be a positive number");
-  };
-  requireSeconds("--timeout", o.rrt.timeout_s, kMaxPlanningSeconds);
-  requireSeconds("--anytime", o.rrt.anytime_s, kMaxPlanningSeconds);
-  if (o.rrt.max_iterations < 0) throw Error("--iterations", "must be >= 0 (0: unlimited)");
-  if (o.rrt.timeout_s == 0.0 && o.rrt.max_iterations == 0 && o.rrt.anytime_s == 0.0)
-    throw Error("--timeout", "give a time-out or an iteration budget: an unbounded search may never end");
-  if (!(o.rrt.evaluation.min_quality >= 0.0) || !std::isfinite(o.rrt.evaluation.min_quality))
-    throw Error("--min-quality", "must be a finite number >= 0");
-  if (o.rrt.grasp_probability <= 0.0 || o.rrt.grasp_probability > 1.0) throw Error("--grasp-probability", "must lie in (0, 1]");
-  if (o.rrt.evaluation.min_contacts < 2) throw Error("--min-contacts", "must be at least 2");
-  positive(o.rrt.edge_resolution_m, "--edge-resolution");
-  requireInRange("--edge-resolution", o.rrt.edge_resolution_m, 1e-4, 1.0);
-  if (o.planner != "grasp-rrt" && o.planner != "bimanual" && !isBaselinePlanner(o.planner))
-    throw Error("--planner", "unknown planner '" + o.planner + "' (available: grasp-rrt, bimanual, rrt, ik-rrt)");
-  validateBaselineArgs(o.baseline);
-  if (isBaselinePlanner(o.planner) && parseGraspCriterion(o.criterion, "--criterion") != GraspCriterion::kForceClosure)
-    throw Error("--criterion", "the baselines (rrt, ik-rrt) plan force-closure grasp sets; lift is for grasp-rrt and bimanual");
-}
-
 int runPlan(const PlanOptions& given) {
   PlanOptions o = given;
-  o.rrt.evaluation.criterion = parseGraspCriterion(o.criterion, "--criterion");
-  validate(o);
+  o.request.rrt.evaluation.criterion = parseGraspCriterion(o.criterion, "--criterion");
+  checkPlanRequest(o.request);  // before the scene is read: usage mistakes fail fast
   const auto scene = loadScene(o.scene);
   if (!o.out.empty()) {
     // Fail before planning, not after: a plan that cannot be written is lost.
     requireOutputDirectory(o.out);
   }
-  const Plan plan = isBaselinePlanner(o.planner) ? planBaseline(o.planner, scene, baselineOptions(o.rrt, o.baseline), o.seed)
-                    : useBimanualPlanner(o.planner, *scene, o.rrt.hand) ? planBimanual(scene, o.rrt, o.bimanual, o.seed)
-                                                                          : planGraspRrt(scene, o.rrt, o.seed);
+  const Plan plan = planRequest(scene, o.request);
   if (!o.out.empty()) savePlan(plan, o.out);
   if (!o.quiet) {
     const PlanStats& s = plan.stats;
@@ -81,7 +54,7 @@ int runPlan(const PlanOptions& given) {
                   << plan.arms[k].hand << ")";
     }
     std::cerr << (o.out.empty() ? "" : "; wrote " + o.out) << '\n';
-    if (isBaselinePlanner(o.planner)) std::cerr << baselineSummary(plan) << '\n';
+    if (isBaselinePlanner(o.request.planner)) std::cerr << baselineSummary(plan) << '\n';
   }
   return plan.success() ? 0 : 1;
 }
@@ -93,31 +66,31 @@ void addPlanCommand(CLI::App& root, int& exit_code) {
   CLI::App* sub = root.add_subcommand("plan", "Plan a collision-free reach-and-grasp motion (exit 0 success, 1 no solution within the budget)");
   sub->add_option("scene", o->scene, "Scene file")->required();
   sub->add_option("--out", o->out, "Write the plan (JSON) here");
-  sub->add_option("--planner", o->planner, "Planner")->capture_default_str();
-  sub->add_option("--hand", o->rrt.hand, "Hand (default: the scene task's)");
-  sub->add_option("--group", o->rrt.group, "Planning group (default: the scene's for the hand)");
-  sub->add_option("--preshape", o->rrt.preshape, "Hand preshape (default: the hand's first)");
-  sub->add_option("--seed", o->seed, "Random seed")->capture_default_str();
-  sub->add_option("--timeout", o->rrt.timeout_s, "Wall-clock time-out in s (0: none)")->capture_default_str();
-  sub->add_option("--iterations", o->rrt.max_iterations, "Iteration budget (0: unlimited)")->capture_default_str();
-  sub->add_option("--min-quality", o->rrt.evaluation.min_quality, "Minimum grasp quality rho (0: any force-closure grasp)")
+  sub->add_option("--planner", o->request.planner, "Planner")->capture_default_str();
+  sub->add_option("--hand", o->request.rrt.hand, "Hand (default: the scene task's)");
+  sub->add_option("--group", o->request.rrt.group, "Planning group (default: the scene's for the hand)");
+  sub->add_option("--preshape", o->request.rrt.preshape, "Hand preshape (default: the hand's first)");
+  sub->add_option("--seed", o->request.seed, "Random seed")->capture_default_str();
+  sub->add_option("--timeout", o->request.rrt.timeout_s, "Wall-clock time-out in s (0: none)")->capture_default_str();
+  sub->add_option("--iterations", o->request.rrt.max_iterations, "Iteration budget (0: unlimited)")->capture_default_str();
+  sub->add_option("--min-quality", o->request.rrt.evaluation.min_quality, "Minimum grasp quality rho (0: any force-closure grasp)")
       ->capture_default_str();
-  sub->add_option("--min-contacts", o->rrt.evaluation.min_contacts, "Minimum contacts on the object")->capture_default_str();
+  sub->add_option("--min-contacts", o->request.rrt.evaluation.min_contacts, "Minimum contacts on the object")->capture_default_str();
   sub->add_option("--criterion", o->criterion,
                   "Grasp acceptance: force-closure (the paper's) or lift (finger torques within the hand's grip hold the "
                   "lifted weight, grasp/lift_criterion.h)")
       ->check(CLI::IsMember({"force-closure", "lift"}))
       ->capture_default_str();
-  sub->add_option("--anytime", o->rrt.anytime_s, "Keep searching for S seconds and return the best grasp (0: stop at the first)")
+  sub->add_option("--anytime", o->request.rrt.anytime_s, "Keep searching for S seconds and return the best grasp (0: stop at the first)")
       ->capture_default_str();
-  sub->add_option("--grasp-probability", o->rrt.grasp_probability, "Probability of a grasp attempt per iteration")
+  sub->add_option("--grasp-probability", o->request.rrt.grasp_probability, "Probability of a grasp attempt per iteration")
       ->capture_default_str();
-  sub->add_option("--edge-resolution", o->rrt.edge_resolution_m, "Edge check spacing: metres of robot motion")
+  sub->add_option("--edge-resolution", o->request.rrt.edge_resolution_m, "Edge check spacing: metres of robot motion")
       ->capture_default_str();
-  addBaselinePlanOptions(sub, o->baseline);
-  sub->add_flag("--save-search", o->rrt.record_search, "Record the tree and approach edges in the plan (for render)");
+  addBaselinePlanOptions(sub, o->request.baseline);
+  sub->add_flag("--save-search", o->request.rrt.record_search, "Record the tree and approach edges in the plan (for render)");
   sub->add_flag("--quiet", o->quiet, "No summary line on stderr");
-  addBimanualOptions(*sub, o->bimanual);
+  addBimanualOptions(*sub, o->request.bimanual);
   sub->callback([o, &exit_code] { exit_code = runPlan(*o); });
 }
 

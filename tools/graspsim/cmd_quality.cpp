@@ -18,25 +18,11 @@
 #include "cli_util.h"
 #include "commands.h"
 #include "core/error.h"
-#include "geometry/mesh.h"
+#include "grasp/contact_quality.h"
 #include "grasp/object_wrench_space.h"
-#include "grasp/wrench_space.h"
 
 namespace graspsim::cli {
 namespace {
-
-/// Cost limits, measured on the 2-core development machine (contacts spread over a sphere, the
-/// hardest case: most wrenches lie on the hull). The hull volume needs qhull's full 6D hull,
-/// whose size grows steeply: 400 wrenches took 1.7 s, 512 3.3 s, 640 31 s, 800 9 s (and 8,000
-/// 2.6 GB before it was stopped). Above kMaxVolumeWrenches the volume is left out (null); epsilon,
-/// which the expanding hull finds without the full hull, is still computed: 8,000 wrenches in
-/// 2.8 s and 0.4 GB, 24,000 in 6.4 s and 0.8 GB. A grasp above kMaxWrenches is refused (exit 2)
-/// long before memory runs short. The object wrench space's 5,000 virtual contacts give better
-/// behaved sets (160,000 wrenches, 32 sides, 2.2 s and 0.1 GB): kMaxOwsWrenches bounds --sides
-/// with --object.
-constexpr int kMaxVolumeWrenches = 512;
-constexpr long kMaxWrenches = 10000;
-constexpr long kMaxOwsWrenches = 160000;
 
 struct QualityArgs {
   std::string contacts;
@@ -102,114 +88,30 @@ std::vector<Contact> readContacts(const std::string& path) {
     Contact contact;
     contact.p = jsonVector(c, "p", where);
     contact.n = jsonVector(c, "n", where);
-    // The squared norm of a 1e200 normal overflows: the wrench code would see inf.
-    const double scale = contact.n.cwiseAbs().maxCoeff();
-    if (!(scale > 0.0)) throw Error(where + ": n", "zero-length normal");
-    if (scale > 1e6 || scale < 1e-6) throw Error(where + ": n", "length must lie in [1e-6, 1e6] (it is normalised)");
     if (c.contains("t")) contact.t = jsonVector(c, "t", where);
+    // Normals that cannot be normalised: grasp/contact_quality.h's checkContacts.
     contacts.push_back(contact);
   }
   return contacts;
 }
 
-/// Runs the command; returns the exit code (0 force closure, 1 not).
+/// Runs the command; returns the exit code (0 force closure, 1 not). The computation, its
+/// defaults and limits are grasp/contact_quality.h's.
 int runQuality(const QualityArgs& args) {
-  // 1. Inputs.
   const std::vector<Contact> contacts = readContacts(args.contacts);
-  FrictionPyramid pyramid;
-  pyramid.mu = parseNumber("--mu", args.mu);
-  if (pyramid.mu < 0.0) throw Error("--mu", "must be >= 0, got '" + args.mu + "'");
-  // Beyond 100 (a half-angle of 89.4 deg) the pyramid's rim dwarfs its normal and the hull
-  // loses its precision; no surface pair has such friction.
-  if (pyramid.mu > 100.0) throw Error("--mu", "must be at most 100, got '" + args.mu + "'");
-  pyramid.sides = parseInteger("--sides", args.sides);
-  if (pyramid.sides < 3 || pyramid.sides > 1024) throw Error("--sides", "must be in [3, 1024], got '" + args.sides + "'");
-  const long sides = pyramid.mu == 0.0 ? 1 : pyramid.sides;
-  if (static_cast<long>(contacts.size()) * sides > kMaxWrenches)
-    throw Error(args.contacts, std::to_string(contacts.size()) + " contacts x " + std::to_string(sides) + " pyramid sides = " +
-                                   std::to_string(contacts.size() * sides) + " wrenches; at most " + std::to_string(kMaxWrenches));
-  if (!args.object.empty() && static_cast<long>(kDefaultOwsSamples) * sides > kMaxOwsWrenches)
-    throw Error("--sides", "with --object at most " + std::to_string(kMaxOwsWrenches / kDefaultOwsSamples) + " (the object wrench space has " +
-                               std::to_string(kDefaultOwsSamples) + " contacts x sides wrenches; at most " + std::to_string(kMaxOwsWrenches) + ")");
-  TriangleMesh mesh;
-  if (!args.object.empty()) {
-    mesh = loadMesh(args.object);  // throws an Error naming the file
-  }
-
-  // 2. Object frame: CoM and lambda (see --help).
-  ObjectFrame frame;
-  if (!args.com.empty()) {
-    frame.com = parseVector("--com", args.com);
-  } else if (!mesh.empty()) {
-    frame.com = mesh.solidCentroid();
-  } else if (!contacts.empty()) {
-    frame.com = Eigen::Vector3d::Zero();
-    for (const Contact& c : contacts) frame.com += c.p;
-    frame.com /= static_cast<double>(contacts.size());
-  }
-  if (!args.length.empty()) {
-    frame.length = parseNumber("--length", args.length);
-    // Torques are divided by it: a micrometre turns millimetre lever arms into 1e3 and beyond.
-    if (frame.length < 1e-6 || frame.length > 1e6) throw Error("--length", "must lie in [1e-6, 1e6] m, got '" + args.length + "'");
-  } else {
-    double r = 0.0;
-    if (!mesh.empty()) {
-      r = objectLength(mesh, frame.com);
-      if (!(r > 0.0)) throw Error(args.object, "degenerate mesh: every vertex is at the centre of mass");
-    } else {
-      for (const Contact& c : contacts) r = std::max(r, (c.p - frame.com).norm());
-    }
-    // r = 0 without a mesh: no contact, or all at the CoM, so no torque at any lambda.
-    frame.length = r > 0.0 ? r : 1.0;
-  }
-
-  // 3. Grasp wrench space (fast epsilon, qhull volume).
-  GwsOptions options;
-  options.compute_volume = static_cast<long>(contacts.size()) * sides <= kMaxVolumeWrenches;
-  const GwsResult gws = evaluateGrasp(contacts, frame, pyramid, options);
-  // Its own computation failing is not "no force closure": the answer would be a guess.
-  if (gws.status == GwsStatus::kInvalidInput)
-    throw Error(args.contacts, "the contacts give non-finite wrenches (check p, n, --com and --length)");
-  if (gws.status == GwsStatus::kPrecisionFailure)
-    throw Error(args.contacts, "the wrench hull could not be computed to precision (degenerate or extreme values)");
-
-  // 4. Object wrench space and rho.
-  OwsOptions ows;
-  ows.pyramid = pyramid;
-  OwsResult ows_result;
-  if (!mesh.empty()) {
-    ows_result = computeObjectWrenchSpace(mesh, frame, ows);
-    if (!std::isfinite(ows_result.epsilon) || !(ows_result.epsilon > 0.0))
-      throw Error(args.object, "the object wrench space has no interior (a flat or degenerate mesh?)");
-  }
-
-  // 5. Output.
-  nlohmann::ordered_json out;
-  out["force_closure"] = gws.force_closure;
-  out["epsilon"] = gws.epsilon;
-  // null above kMaxVolumeWrenches: the full 6D hull would cost minutes.
-  out["volume"] = gws.volume ? nlohmann::ordered_json(*gws.volume) : nlohmann::ordered_json(nullptr);
-  if (!mesh.empty()) {
-    out["epsilon_ows"] = ows_result.epsilon;
-    out["quality"] = graspQuality(gws.epsilon, ows_result.epsilon);
-  }
-  out["status"] = toString(gws.status);
-  out["contacts"] = contacts.size();
-  out["mu"] = pyramid.mu;
-  out["sides"] = pyramid.sides;
-  out["com"] = {frame.com.x(), frame.com.y(), frame.com.z()};
-  out["length"] = frame.length;
-  if (!mesh.empty()) {
-    out["object"] = args.object;
-    out["ows_samples"] = ows.samples;
-    out["ows_seed"] = ows.seed;
-  }
+  ContactQualityOptions options;
+  options.mu = parseNumber("--mu", args.mu);
+  options.sides = parseInteger("--sides", args.sides);
+  if (!args.com.empty()) options.com = parseVector("--com", args.com);
+  if (!args.length.empty()) options.length = parseNumber("--length", args.length);
+  options.object = args.object;
+  const nlohmann::ordered_json out = nlohmann::ordered_json::parse(contactQualityJson(contacts, options, args.contacts));
   if (args.json) {
     std::cout << out.dump() << '\n';
   } else {
     for (const auto& [key, value] : out.items()) std::cout << key << ": " << value.dump() << '\n';
   }
-  return gws.force_closure ? 0 : 1;
+  return out.at("force_closure").get<bool>() ? 0 : 1;
 }
 
 }  // namespace
@@ -222,7 +124,7 @@ void addQualityCommand(CLI::App& root, int& exit_code) {
       "nearest facet of the 6D wrench hull; 0 without force closure) and the hull volume. With --object also "
       "epsilon_ows (the object wrench space's epsilon) and quality = epsilon / epsilon_ows. Wrenches are "
       "(f, (p - com) x f / length), f on an m-sided friction pyramid with unit normal force. At most " +
-          std::to_string(kMaxWrenches) + " wrenches (contacts x sides; with --object at most " +
+          std::to_string(kMaxQualityWrenches) + " wrenches (contacts x sides; with --object at most " +
           std::to_string(kMaxOwsWrenches / kDefaultOwsSamples) + " sides); the volume is null above " +
           std::to_string(kMaxVolumeWrenches) + " (the full 6D hull's cost grows steeply). Exit code 0 with "
       "force closure, 1 without, 2 for bad input or a computation that failed.");

@@ -11,13 +11,13 @@
 #include <iostream>
 #include <memory>
 
-#include "bimanual_cli.h"
+#include "planners/plan_request.h"
 #include "commands.h"
 #include "cli_util.h"
 #include "core/error.h"
 #include "core/text_file.h"
 #include "dynamics/lift_test.h"
-#include "plan_checks.h"
+#include "plan/plan_validation.h"
 #include "planners/grasp_rrt.h"
 #include "render/plan_overlays.h"
 #include "render/renderer.h"

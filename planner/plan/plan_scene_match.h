@@ -10,7 +10,7 @@
 #include "plan/plan.h"
 #include "scene/scene.h"
 
-namespace graspsim::cli {
+namespace graspsim {
 
 struct MatchedArm {
   JointGroup group;
@@ -40,4 +40,4 @@ inline MatchedArm matchArm(const Scene& scene, const PlanArm& arm, const std::st
   return m;
 }
 
-}  // namespace graspsim::cli
+}  // namespace graspsim

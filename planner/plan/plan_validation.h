@@ -1,5 +1,6 @@
 #pragma once
-// Independent checks of a plan against its scene (used by validate and run).
+// Independent checks of a plan against its scene: `graspsim validate`, `graspsim run` and the
+// Python bindings' validate().
 
 #include <memory>
 #include <string>
@@ -8,7 +9,7 @@
 #include "plan/plan.h"
 #include "scene/scene.h"
 
-namespace graspsim::cli {
+namespace graspsim {
 
 /// What is wrong with a plan: the start, every waypoint and edge of the pruned path at
 /// `resolution` metres of robot motion, the joint limits, the closed hand against everything
@@ -19,8 +20,8 @@ std::vector<std::string> planProblems(const std::shared_ptr<const Scene>& scene,
 
 /// For plans with several arms (bimanual), part of planProblems: the arms' pruned paths moving
 /// together (timed as the bimanual planner times them), arm against arm included, at `resolution`,
-/// and the final grasp with every hand closed. Empty for a single arm (plan_checks_bimanual.cpp).
+/// and the final grasp with every hand closed. Empty for a single arm.
 std::vector<std::string> simultaneousMotionProblems(const std::shared_ptr<const Scene>& scene, const Plan& plan,
                                                     double resolution, const std::string& plan_file);
 
-}  // namespace graspsim::cli
+}  // namespace graspsim
