@@ -18,6 +18,7 @@ add_library(graspsim_sim SHARED
   render/draw_list.cpp
   render/image.cpp
   render/plan_overlays.cpp
+  render/plan_picture.cpp
   render/renderer.cpp
 )
 add_library(graspsim::sim ALIAS graspsim_sim)

@@ -10,6 +10,7 @@
 
 #include "control/cartesian.h"
 #include "control/retime.h"
+#include "core/arguments.h"
 #include "core/error.h"
 #include "core/math.h"
 #include "robot/kinematics.h"
@@ -549,6 +550,16 @@ const char* toString(LiftFailure f) {
     case LiftFailure::TurnedInHold: return "turned_in_hold";
   }
   return "?";
+}
+
+void checkLiftTestArguments(const LiftTestOptions& o) {
+  // NaN fails the comparison too: a grip must be a finite positive number.
+  if (o.grip_effort && !(std::isfinite(*o.grip_effort) && *o.grip_effort > 0.0))
+    throw Error("--grip-effort", "must be a finite number > 0");
+  requireSeconds("--hold", o.hold_time, kMaxSimulatedSeconds);
+  // Bullet's contacts need a step well below the fingers' contact time scale; 10 ms is where
+  // the finger contacts of the test scenes stop resolving, 10 us makes a replay take hours.
+  if (!(o.sim.time_step >= 1e-5 && o.sim.time_step <= 1e-2)) throw Error("--dt", "must be within [1e-5, 0.01] s");
 }
 
 LiftVerdict runLiftTest(const Scene& scene, const Plan& plan, const LiftTestOptions& opt, const std::string& where) {

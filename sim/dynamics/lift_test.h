@@ -176,6 +176,11 @@ struct LiftVerdict {
   std::vector<LiftFrame> frames;
 };
 
+/// Checks the options a user sets (`graspsim simulate`, the Python bindings' simulate()): the grip
+/// effort a finite number > 0, the hold time within [0, kMaxSimulatedSeconds], the time step
+/// within [1e-5, 0.01] s. Throws Error naming the option as the command line spells it.
+void checkLiftTestArguments(const LiftTestOptions& options);
+
 /// Runs the lift test (validates first, so it throws Error on bad input like the above).
 LiftVerdict runLiftTest(const Scene& scene, const Plan& plan, const LiftTestOptions& options = {},
                         const std::string& where = "plan");

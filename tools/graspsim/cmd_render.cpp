@@ -14,10 +14,7 @@
 #include "commands.h"
 #include "core/error.h"
 #include "plan/plan.h"
-#include "plan/plan_check.h"
-#include "render/camera.h"
-#include "render/plan_overlays.h"
-#include "render/renderer.h"
+#include "render/plan_picture.h"
 #include "scene/scene.h"
 
 namespace graspsim::cli {
@@ -37,84 +34,42 @@ Eigen::Vector3d parseVector3(const std::string& text, const std::string& option)
   return {v[0], v[1], v[2]};
 }
 
-// The camera: a scene camera by name (default "front", else the scene's first), changed by
-// --eye / --target / --up / --fov / --width / --height; or one made from --eye and --target
-// alone. Without --up, a view straight up or down takes world +y as up.
-Camera chooseCamera(const Scene& scene, const RenderCmdOptions& o) {
-  Camera cam;
-  const bool custom = !o.eye.empty() || !o.target.empty() || !o.up.empty();
-  if (!o.camera.empty()) {
-    const Camera* c = scene.findCamera(o.camera);
-    if (!c) {
-      std::string names;
-      for (const Camera& k : scene.cameras) names += (names.empty() ? "" : ", ") + k.name;
-      throw Error("--camera", "unknown camera '" + o.camera + "' (scene '" + scene.name + "' has: " +
-                                  (names.empty() ? "none" : names) + ")");
-    }
-    cam = *c;
-  } else if (const Camera* front = scene.findCamera("front")) {
-    cam = *front;
-  } else if (!scene.cameras.empty()) {
-    cam = scene.cameras.front();
-  } else if (o.eye.empty() || o.target.empty()) {
-    throw Error("--camera", "scene '" + scene.name + "' has no cameras: give --eye and --target");
-  } else {
-    cam.name = "custom";
-  }
-  if (custom) cam.name = cam.name.empty() ? "custom" : cam.name + "+custom";
-  if (!o.eye.empty()) cam.position = parseVector3(o.eye, "--eye");
-  if (!o.target.empty()) cam.target = parseVector3(o.target, "--target");
-  if (!o.up.empty()) {
-    cam.up = parseVector3(o.up, "--up");
-  } else if (custom) {
-    const Eigen::Vector3d f = cam.target - cam.position;
-    if (f.norm() > 0 && f.normalized().cross(cam.up.normalized()).norm() < 1e-3) cam.up = Eigen::Vector3d::UnitY();
-  }
-  if (o.fov_deg) cam.fov_deg = *o.fov_deg;
-  if (o.width) cam.width = *o.width;
-  if (o.height) cam.height = *o.height;
-  render::validateCamera(cam, "camera '" + cam.name + "'");
-  return cam;
-}
-
 int runRender(const RenderCmdOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
   // Arguments that need no files first, so that usage mistakes fail fast.
-  const std::vector<render::Overlay> overlays = render::parseOverlayList(o.overlay, "--overlay");
-  if (!overlays.empty() && o.plan.empty()) throw Error("--overlay", "overlays show a plan: give --plan");
-  const render::PlanState state =
-      render::planStateFromName(o.state.empty() ? (o.plan.empty() ? "start" : "grasp") : o.state, "--state");
-  if (state == render::PlanState::Grasp && o.plan.empty()) throw Error("--state", "grasp needs --plan");
-  if (o.samples < 0 || o.samples > 16) throw Error("--samples", "expected 0-16, got " + std::to_string(o.samples));
+  render::PictureRequest request;
+  request.overlays = render::parseOverlayList(o.overlay, "--overlay");
+  if (!o.state.empty()) request.state = render::planStateFromName(o.state, "--state");
+  request.samples = o.samples;
+  request.floor = !o.no_floor;
+  render::checkPictureRequest(request, !o.plan.empty());
   const std::filesystem::path out(o.out);
   const std::filesystem::path dir = out.has_parent_path() ? out.parent_path() : std::filesystem::path(".");
   std::error_code ec;
   if (!std::filesystem::is_directory(dir, ec)) throw Error(o.out, "cannot write: directory '" + dir.string() + "' does not exist");
 
-  // Scene, plan, camera, configuration and overlays.
+  // Scene, plan, camera; the picture (render/plan_picture.h) and the file.
   const auto scene = loadScene(o.scene);
   Plan plan;
-  if (!o.plan.empty()) {
-    plan = loadPlan(o.plan);
-    // Any status: a timeout plan's search can still be drawn.
-    checkPlanForScene(*scene, plan, o.plan, PlanRequirement::AnyStatus);
-  }
-  const Camera cam = chooseCamera(*scene, o);
-  const Eigen::VectorXd q = render::planConfiguration(*scene, plan, state, o.plan);
-  const render::Overlays extra = render::planOverlays(*scene, plan, overlays, o.plan);
-
-  // Render and write.
-  render::RenderOptions ro;
-  ro.samples = o.samples;
-  ro.floor = !o.no_floor;
-  render::Renderer renderer(ro);
-  const render::Image img = renderer.renderFrame(*scene, q, scene->object.X_WO, cam, extra);
+  if (!o.plan.empty()) plan = loadPlan(o.plan);
+  render::CameraChoice& cam = request.camera;
+  cam.name = o.camera;
+  if (!o.eye.empty()) cam.eye = parseVector3(o.eye, "--eye");
+  if (!o.target.empty()) cam.target = parseVector3(o.target, "--target");
+  if (!o.up.empty()) cam.up = parseVector3(o.up, "--up");
+  cam.fov_deg = o.fov_deg;
+  cam.width = o.width;
+  cam.height = o.height;
+  const render::Picture picture = render::renderPicture(*scene, o.plan.empty() ? nullptr : &plan, o.plan, request);
+  const render::Image& img = picture.image;
+  const render::PlanState state = picture.state;
+  const std::vector<render::Overlay>& overlays = request.overlays;
   render::writePng(img, o.out);
 
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   std::string names;
   for (render::Overlay ov : overlays) names += (names.empty() ? "" : ",") + std::string(render::overlayName(ov));
-  std::cout << "wrote " << o.out << " (" << img.width << "x" << img.height << ", camera '" << cam.name << "', state "
+  std::cout << "wrote " << o.out << " (" << img.width << "x" << img.height << ", camera '" << picture.camera.name << "', state "
             << (state == render::PlanState::Start ? "start" : "grasp") << ", overlays " << (names.empty() ? "none" : names)
             << ", " << static_cast<long>(ms + 0.5) << " ms)\n";
   return 0;

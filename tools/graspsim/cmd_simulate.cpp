@@ -35,13 +35,14 @@ struct SimulateOptions {
 };
 
 int runSimulate(const SimulateOptions& o) {
-  // NaN fails the comparison too: a grip must be a finite positive number.
-  if (o.grip_effort && !(std::isfinite(*o.grip_effort) && *o.grip_effort > 0.0))
-    throw Error("--grip-effort", "must be a finite number > 0");
-  requireSeconds("--hold", o.hold_time, kMaxSimulatedSeconds);
-  // Bullet's contacts need a step well below the fingers' contact time scale; 10 ms is where
-  // the finger contacts of the test scenes stop resolving, 10 us makes a replay take hours.
-  if (!(o.dt >= 1e-5 && o.dt <= 1e-2)) throw Error("--dt", "must be within [1e-5, 0.01] s");
+  LiftTestOptions lo;
+  lo.shake = o.shake;
+  lo.grip_effort = o.grip_effort;
+  lo.hold_time = o.hold_time;
+  lo.preshape = o.preshape;
+  lo.sim.time_step = o.dt;
+  lo.record_interval = !o.frames.dir.empty() ? 1.0 / o.frames.fps : (o.out.empty() ? 0.0 : o.record_interval);
+  checkLiftTestArguments(lo);
   checkFrameOutput(o.frames);
   const auto scene = loadScene(o.scene);
   const std::string plan_text = readTextFile(o.plan, "plan file");
@@ -56,13 +57,6 @@ int runSimulate(const SimulateOptions& o) {
     removeStaleFile(replay_file.string());
   }
   if (!o.frames.dir.empty()) prepareFrameDirectory(o.frames);
-  LiftTestOptions lo;
-  lo.shake = o.shake;
-  lo.grip_effort = o.grip_effort;
-  lo.hold_time = o.hold_time;
-  lo.preshape = o.preshape;
-  lo.sim.time_step = o.dt;
-  lo.record_interval = !o.frames.dir.empty() ? 1.0 / o.frames.fps : (o.out.empty() ? 0.0 : o.record_interval);
   std::optional<RobustnessVerdict> robust;
   if (o.robustness) robust = judgeRobustness(*scene, plan, lo, o.plan);
   const LiftVerdict v = robust ? robust->variants.front().second : runLiftTest(*scene, plan, lo, o.plan);
