@@ -76,6 +76,23 @@ if(GRASPSIM_BUILD_BENCH)
   endif()
 endif()
 
+# The Python bindings (tools/python), one ctest entry per pytest file, against the graspsim
+# program of this build (label python).
+if(GRASPSIM_PYTHON)
+  file(GLOB _python_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
+  foreach(_file ${_python_tests})
+    get_filename_component(_name ${_file} NAME_WE)
+    add_test(NAME python_${_name}
+             COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${_file}
+             WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    set_tests_properties(python_${_name} PROPERTIES LABELS python TIMEOUT 300
+      ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/tools/python;GRASPSIM_EXE=$<TARGET_FILE:graspsim>;PYTHONDONTWRITEBYTECODE=1")
+  endforeach()
+else()
+  add_test(NAME python_bindings_skipped COMMAND sh -c "echo 'GRASPSIM_PYTHON is off (pybind11-dev, python3-dev, python3-numpy not found): the Python tests are skipped'; exit 77")
+  set_tests_properties(python_bindings_skipped PROPERTIES LABELS python SKIP_RETURN_CODE 77)
+endif()
+
 # The committed robot model and scene meshes are what their generators write now.
 find_package(Python3 COMPONENTS Interpreter)
 if(Python3_Interpreter_FOUND)
