@@ -86,7 +86,8 @@ if(GRASPSIM_PYTHON)
              COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${_file}
              WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
     set_tests_properties(python_${_name} PROPERTIES LABELS python TIMEOUT 300
-      ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/tools/python;GRASPSIM_EXE=$<TARGET_FILE:graspsim>;PYTHONDONTWRITEBYTECODE=1")
+      ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/tools/python;GRASPSIM_EXE=$<TARGET_FILE:graspsim>;PYTHONDONTWRITEBYTECODE=1;\
+GRASPSIM_BUILD_DIR=${PROJECT_BINARY_DIR};GRASPSIM_PYTHON_INSTALL_DIR=${GRASPSIM_PYTHON_INSTALL_DIR};GRASPSIM_CMAKE=${CMAKE_COMMAND}")
   endforeach()
 else()
   add_test(NAME python_bindings_skipped COMMAND sh -c "echo 'GRASPSIM_PYTHON is off (pybind11-dev, python3-dev, python3-numpy not found): the Python tests are skipped'; exit 77")

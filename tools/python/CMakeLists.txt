@@ -24,5 +24,9 @@ if(NOT GRASPSIM_PYTHON_INSTALL_DIR)
   set(GRASPSIM_PYTHON_INSTALL_DIR "${_pydir}" CACHE STRING "Where cmake --install puts the graspsim package (relative: to the prefix)")
 endif()
 message(STATUS "graspsim: Python bindings for ${Python3_EXECUTABLE}, installed into <prefix>/${GRASPSIM_PYTHON_INSTALL_DIR}")
+# The module finds the installed libraries relative to itself, so that the package works from
+# any prefix (cmake --install --prefix P), not only the one configured.
+file(RELATIVE_PATH _libdir_from_module "/prefix/${GRASPSIM_PYTHON_INSTALL_DIR}/graspsim" "/prefix/${CMAKE_INSTALL_LIBDIR}")
+set_target_properties(graspsim_python PROPERTIES INSTALL_RPATH "$ORIGIN/${_libdir_from_module};${CMAKE_INSTALL_FULL_LIBDIR}")
 install(TARGETS graspsim_python LIBRARY DESTINATION ${GRASPSIM_PYTHON_INSTALL_DIR}/graspsim)
 install(FILES graspsim/__init__.py DESTINATION ${GRASPSIM_PYTHON_INSTALL_DIR}/graspsim)
