@@ -62,7 +62,7 @@ def without_times(plan_json):
 
     def counts(d):
         return {k: counts(v) if isinstance(v, dict) else v for k, v in d.items()
-                if not k.endswith("_time_s") and k != "quality_over_time"}
+                if not (k.endswith("_s") and "time" in k) and k != "quality_over_time"}
 
     j["stats_counts"] = counts(stats)
     return j
