@@ -90,7 +90,7 @@ if(GRASPSIM_PYTHON)
 GRASPSIM_BUILD_DIR=${PROJECT_BINARY_DIR};GRASPSIM_PYTHON_INSTALL_DIR=${GRASPSIM_PYTHON_INSTALL_DIR};GRASPSIM_CMAKE=${CMAKE_COMMAND}")
   endforeach()
 else()
-  add_test(NAME python_bindings_skipped COMMAND sh -c "echo 'GRASPSIM_PYTHON is off (pybind11-dev, python3-dev, python3-numpy not found): the Python tests are skipped'; exit 77")
+  add_test(NAME python_bindings_skipped COMMAND sh -c "echo 'GRASPSIM_PYTHON is off (set by hand, or pybind11-dev, python3-dev, python3-numpy not found): the Python tests are skipped'; exit 77")
   set_tests_properties(python_bindings_skipped PROPERTIES LABELS python SKIP_RETURN_CODE 77)
 endif()
 
