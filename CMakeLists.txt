@@ -58,6 +58,33 @@ add_subdirectory(planner)
 add_subdirectory(sim)
 add_subdirectory(tools)
 
+# Python bindings (tools/python): on when pybind11 (pybind11-dev), the Python headers
+# (python3-dev) and numpy (python3-numpy) are there. Debian's interpreter by default: a python3
+# earlier on PATH (pyenv, a venv) lacks Debian's numpy and pybind11.
+if(NOT Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python interpreter (bindings and tests)")
+endif()
+find_package(Python3 COMPONENTS Interpreter Development.Module NumPy QUIET)
+set(_graspsim_python_default OFF)
+if(Python3_Interpreter_FOUND AND Python3_Development.Module_FOUND AND Python3_NumPy_FOUND)
+  # Only with that Python found: pybind11 would otherwise look for one itself, and fail hard.
+  find_package(pybind11 2.6 CONFIG QUIET)
+  if(pybind11_FOUND)
+    set(_graspsim_python_default ON)
+  endif()
+endif()
+option(GRASPSIM_PYTHON "Build the Python bindings (needs pybind11-dev, python3-dev, python3-numpy)" ${_graspsim_python_default})
+if(GRASPSIM_PYTHON)
+  if(NOT _graspsim_python_default)
+    message(FATAL_ERROR "GRASPSIM_PYTHON is on, but pybind11, the Python headers or numpy for ${Python3_EXECUTABLE} were not found")
+  endif()
+  add_subdirectory(tools/python)
+elseif(_graspsim_python_default)
+  message(STATUS "graspsim: Python bindings off (GRASPSIM_PYTHON=OFF)")
+else()
+  message(STATUS "graspsim: Python bindings off (pybind11-dev, python3-dev and python3-numpy for ${Python3_EXECUTABLE} not all found)")
+endif()
+
 if(GRASPSIM_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
