@@ -105,8 +105,10 @@ def test_simulate_verdict_as_the_cli_prints_it(free):
     hand = plan.arms[0].hand
     assert v.hand_poses[hand].shape == (n, 4, 4)
     assert np.linalg.norm(v.object_poses[-1][:3, 3] - v.final_object_pose[:3, 3]) < 0.01
-    # Held: the object rose with the hand over the lift.
+    # Held: the object rose with the hand over the lift, within the 2 cm it may move in the hand
+    # and still count as held (the verdict's max_slip; this bottle settles ~1 cm upward in the
+    # hand early in the lift under the balanced squeeze).
     lift = [i for i, p in enumerate(v.phases) if p == "lift"]
     rise_hand = v.hand_poses[hand][-1][2, 3] - v.hand_poses[hand][lift[0]][2, 3]
     rise_object = v.object_poses[-1][2, 3] - v.object_poses[lift[0]][2, 3]
-    assert rise_hand > 0.09 and abs(rise_object - rise_hand) < 0.01
+    assert rise_hand > 0.09 and abs(rise_object - rise_hand) < 0.02
