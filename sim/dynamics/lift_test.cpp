@@ -464,6 +464,22 @@ bool LiftTrial::lift() {
     ok = advance();
     checkDrop();
   }
+  // The profile's time is up; a controller that fell behind it (its joint velocities scaled down
+  // near a singular arm pose) keeps driving the hands to the lift height, as a real one would,
+  // for at most lift_finish_time.
+  auto shortOfHeight = [&] {
+    double worst = 0.0;
+    const std::vector<Eigen::Isometry3d> X = ctl_->framePoses();
+    for (std::size_t i = 0; i < X.size(); ++i) worst = std::max(worst, lift - (X[i].translation().z() - X_start_[i].translation().z()));
+    return worst;
+  };
+  const double t_profile_end = sim_->time();
+  for (long k = 1; ok && k <= steps(opt_.lift_finish_time) && shortOfHeight() > opt_.lift_finish_tolerance; ++k) {
+    moveHands(std::vector<Eigen::Vector3d>(X_start_.size(), Eigen::Vector3d(0, 0, lift)), Eigen::Vector3d::Zero());
+    ok = advance();
+    checkDrop();
+  }
+  v_.lift_overrun_s = sim_->time() - t_profile_end;
   qd_cmd_.setZero();
   commandArm();
   // How far the hands themselves rose (the lowest of them): an arm that cannot carry the load
@@ -702,6 +718,7 @@ std::string verdictToJson(const LiftVerdict& v, bool include_frames) {
   j["failed_phase"] = v.failed_phase;
   j["planned_contacts"] = v.planned_contacts;
   j["closing_displacement_m"] = v.closing_displacement_m;
+  j["lift_overrun_s"] = v.lift_overrun_s;
   j["squeeze"] = v.squeeze;
   j["hand_rise_m"] = v.hand_rise_m;
   j["hand_rise_commanded_m"] = v.hand_rise_commanded_m;

@@ -54,7 +54,14 @@
 //  4. lift     — the hands' GCPs move up along world z by the scene's lift height with a
 //     trapezoidal speed profile (<= `lift_speed` = 0.1 m/s) through the arm Jacobian (damped
 //     least squares on the union of the plan's groups, orientation held; position-controlled
-//     joints). Both hands together for bimanual plans.
+//     joints). Both hands together for bimanual plans. The controller scales its joint
+//     velocities down together when one would exceed its limit; near a singular arm pose it then
+//     falls behind the profile (a wok grasp: an elbow asked for 6 rad/s, everything slowed to
+//     16 %). When the profile's time is up the hands are driven on toward the lift height until
+//     the commanded GCPs are within `lift_finish_tolerance` (1 mm) of it or `lift_finish_time`
+//     (2 s) has passed; LiftVerdict::lift_overrun_s says how long. Measured on sideboard_wok
+//     seeds 1, 4 and 8 (lift criterion): the hands rose 84-87 mm in the profile's time and the
+//     verdict was arm_could_not_follow; driven on, they reach 99 mm and all three hold.
 //  5. hold     — `hold_time` (3 s) with the arm still.
 //  6. shake    — optional: the hands oscillate along world x, y, then z.
 //
@@ -120,6 +127,8 @@ struct LiftTestOptions {
   double settle_time = 0.5;         ///< s
   double lift_speed = 0.1;          ///< m/s, the issue's upper bound
   double lift_acceleration = 0.5;   ///< m/s^2
+  double lift_finish_time = 2.0;    ///< s the hands may take beyond the lift profile (phase 4)
+  double lift_finish_tolerance = 1e-3;  ///< m below the lift height at which the lift is finished
   double hold_time = 3.0;           ///< s
   bool shake = false;
   double shake_amplitude = 0.015;   ///< m
@@ -201,6 +210,7 @@ struct LiftVerdict {
   double hand_rise_commanded_m = 0.0; ///< the same at the commanded configuration
   double lift_tracking_error_rad = 0; ///< max |commanded - measured| of the arm joints during the lift
   double lift_duration_s = 0.0;       ///< the lift profile's length
+  double lift_overrun_s = 0.0;        ///< time the hands took beyond the profile to reach the height (phase 4)
   double rise_at_drop_m = 0.0;        ///< object rise when the slip first exceeded max_slip
   std::optional<double> thrown_s;     ///< simulated time at which the object was thrown (a fault)
   double sim_time_s = 0.0;
