@@ -47,6 +47,49 @@ struct ProblemDeleter {
 
 bool finite3(const Eigen::Vector3d& v) { return v.allFinite(); }
 
+/// One column of the LPs: a unit of normal force at one contact, pushing along a pyramid edge or
+/// (soft-finger contacts) straight in with the largest twist about the normal.
+struct Generator {
+  int contact = 0;
+  Eigen::Vector3d force = Eigen::Vector3d::Zero();   ///< on the object, N per unit weight
+  Eigen::Vector3d torque = Eigen::Vector3d::Zero();  ///< about problem.com, N m per unit weight
+  Eigen::VectorXd joint;                             ///< d_j tau_j / tau_max_j per unit weight
+};
+
+/// The columns of every contact, contact by contact: the m pyramid edges, then for a contact
+/// with torsion k > 0 the pure push -n with the twist +k n and with -k n. The convex hull of
+/// these is |f_t| / mu + |tau_n| / k <= f_n (inside the pyramid): an inscribed, conservative
+/// linearisation of the soft-finger limit surface.
+std::vector<Generator> generators(const GraspForceProblem& pr) {
+  const int nj = static_cast<int>(pr.joints.size());
+  std::vector<Generator> out;
+  for (int c = 0; c < static_cast<int>(pr.contacts.size()); ++c) {
+    const ForceContact& fc = pr.contacts[c];
+    const Eigen::Vector3d r = fc.contact.p - pr.com;
+    auto add = [&](const Eigen::Vector3d& e, const Eigen::Vector3d& twist) {
+      Generator g;
+      g.contact = c;
+      g.force = e;
+      g.torque = r.cross(e) + twist;
+      g.joint = Eigen::VectorXd::Zero(nj);
+      // tau_j = J_cj . f + A_cj . twist: per unit weight, in units of the joint's grip, signed so
+      // that + is closing. A joint listed twice for one contact adds up.
+      for (const auto& [j, Jcol] : fc.jacobian) g.joint[j] += pr.joints[j].direction * Jcol.dot(e) / pr.joints[j].max_effort;
+      for (const auto& [j, Acol] : fc.angular_jacobian)
+        g.joint[j] += pr.joints[j].direction * Acol.dot(twist) / pr.joints[j].max_effort;
+      out.push_back(std::move(g));
+    };
+    const Eigen::Matrix3Xd edges = pyramidEdges(fc.contact, pr.pyramid);
+    for (int k = 0; k < edges.cols(); ++k) add(edges.col(k), Eigen::Vector3d::Zero());
+    if (fc.torsion > 0.0) {
+      const Eigen::Vector3d n = fc.contact.n.normalized();
+      add(-n, fc.torsion * n);
+      add(-n, -fc.torsion * n);
+    }
+  }
+  return out;
+}
+
 GraspForceResult solveLocked(const GraspForceProblem& pr, const std::vector<Wrench>& wrenches) {
   GraspForceResult out;
   out.margins.assign(wrenches.size(), 0.0);
@@ -54,14 +97,11 @@ GraspForceResult solveLocked(const GraspForceProblem& pr, const std::vector<Wren
 
   const int nc = static_cast<int>(pr.contacts.size());
   const int nj = static_cast<int>(pr.joints.size());
-  const int m = pr.pyramid.mu == 0.0 ? 1 : pr.pyramid.sides;
-  const int n_lambda = nc * m;
+  // The columns, kept to turn the weights back into forces.
+  const std::vector<Generator> gen = generators(pr);
+  const int n_lambda = static_cast<int>(gen.size());
   const int eta_col = n_lambda + 1;  // GLPK indices are 1-based
   const bool symmetric = pr.bound == TorqueBound::kSymmetric;
-
-  // The edges of every contact (N per unit weight), kept to turn the weights back into forces.
-  std::vector<Eigen::Matrix3Xd> edges(nc);
-  for (int c = 0; c < nc; ++c) edges[c] = pyramidEdges(pr.contacts[c].contact, pr.pyramid);
 
   std::unique_ptr<glp_prob, ProblemDeleter> P(glp_create_prob());
   glp_prob* lp = P.get();
@@ -87,24 +127,13 @@ GraspForceResult solveLocked(const GraspForceProblem& pr, const std::vector<Wren
     ja.push_back(col);
     ar.push_back(v);
   };
-  Eigen::VectorXd coef(nj);
-  for (int c = 0; c < nc; ++c) {
-    const ForceContact& fc = pr.contacts[c];
-    const Eigen::Vector3d r = fc.contact.p - pr.com;
-    for (int k = 0; k < m; ++k) {
-      const int col = 1 + c * m + k;
-      const Eigen::Vector3d e = edges[c].col(k);
-      const Eigen::Vector3d t = r.cross(e);
-      for (int i = 0; i < 3; ++i) put(1 + i, col, e[i]);
-      for (int i = 0; i < 3; ++i) put(4 + i, col, t[i]);
-      // tau_j = J_cj . f: per unit edge weight J_cj . e, in units of the joint's grip, signed so
-      // that + is closing. A joint listed twice for one contact adds up.
-      coef.setZero();
-      for (const auto& [j, Jcol] : fc.jacobian) coef[j] += pr.joints[j].direction * Jcol.dot(e) / pr.joints[j].max_effort;
-      for (int j = 0; j < nj; ++j) {
-        put(7 + 2 * j, col, coef[j]);
-        put(8 + 2 * j, col, coef[j]);
-      }
+  for (int g = 0; g < n_lambda; ++g) {
+    const int col = 1 + g;
+    for (int i = 0; i < 3; ++i) put(1 + i, col, gen[g].force[i]);
+    for (int i = 0; i < 3; ++i) put(4 + i, col, gen[g].torque[i]);
+    for (int j = 0; j < nj; ++j) {
+      put(7 + 2 * j, col, gen[g].joint[j]);
+      put(8 + 2 * j, col, gen[g].joint[j]);
     }
   }
   for (int j = 0; j < nj; ++j) {
@@ -170,8 +199,7 @@ GraspForceResult solveLocked(const GraspForceProblem& pr, const std::vector<Wren
   out.margin = worst;
   if (!lambda_worst.empty()) {
     out.forces.assign(nc, Eigen::Vector3d::Zero());
-    for (int c = 0; c < nc; ++c)
-      for (int k = 0; k < m; ++k) out.forces[c] += std::max(0.0, lambda_worst[c * m + k]) * edges[c].col(k);
+    for (int g = 0; g < n_lambda; ++g) out.forces[gen[g].contact] += std::max(0.0, lambda_worst[g]) * gen[g].force;
   }
   return out;
 }
@@ -183,10 +211,8 @@ SqueezeResult squeezeLocked(const GraspForceProblem& pr, double max_contact_forc
   out.torques.assign(nj, 0.0);
   out.forces.assign(nc, Eigen::Vector3d::Zero());
   if (nc < 2) return out;
-  const int m = pr.pyramid.mu == 0.0 ? 1 : pr.pyramid.sides;
-  const int n_lambda = nc * m;
-  std::vector<Eigen::Matrix3Xd> edges(nc);
-  for (int c = 0; c < nc; ++c) edges[c] = pyramidEdges(pr.contacts[c].contact, pr.pyramid);
+  const std::vector<Generator> gen = generators(pr);
+  const int n_lambda = static_cast<int>(gen.size());
 
   std::unique_ptr<glp_prob, ProblemDeleter> P(glp_create_prob());
   glp_prob* lp = P.get();
@@ -205,24 +231,15 @@ SqueezeResult squeezeLocked(const GraspForceProblem& pr, double max_contact_forc
     ja.push_back(col);
     ar.push_back(v);
   };
-  Eigen::VectorXd coef(nj);
-  for (int c = 0; c < nc; ++c) {
-    const ForceContact& fc = pr.contacts[c];
-    const Eigen::Vector3d r = fc.contact.p - pr.com;
-    for (int k = 0; k < m; ++k) {
-      const int col = 1 + c * m + k;
-      glp_set_col_bnds(lp, col, GLP_LO, 0.0, 0.0);
-      // Each edge has unit normal part (pyramidEdges), so its weight is its normal force.
-      glp_set_obj_coef(lp, col, 1.0);
-      const Eigen::Vector3d e = edges[c].col(k);
-      const Eigen::Vector3d t = r.cross(e);
-      for (int i = 0; i < 3; ++i) put(1 + i, col, e[i]);
-      for (int i = 0; i < 3; ++i) put(4 + i, col, t[i]);
-      coef.setZero();
-      for (const auto& [j, Jcol] : fc.jacobian) coef[j] += pr.joints[j].direction * Jcol.dot(e) / pr.joints[j].max_effort;
-      for (int j = 0; j < nj; ++j) put(7 + j, col, coef[j]);
-      put(7 + nj + c, col, 1.0);
-    }
+  for (int g = 0; g < n_lambda; ++g) {
+    const int col = 1 + g;
+    glp_set_col_bnds(lp, col, GLP_LO, 0.0, 0.0);
+    // Each column has unit normal part, so its weight is its normal force.
+    glp_set_obj_coef(lp, col, 1.0);
+    for (int i = 0; i < 3; ++i) put(1 + i, col, gen[g].force[i]);
+    for (int i = 0; i < 3; ++i) put(4 + i, col, gen[g].torque[i]);
+    for (int j = 0; j < nj; ++j) put(7 + j, col, gen[g].joint[j]);
+    put(7 + nj + gen[g].contact, col, 1.0);
   }
   glp_load_matrix(lp, static_cast<int>(ia.size()) - 1, ia.data(), ja.data(), ar.data());
   glp_scale_prob(lp, GLP_SF_AUTO);
@@ -238,8 +255,7 @@ SqueezeResult squeezeLocked(const GraspForceProblem& pr, double max_contact_forc
   if (!(out.normal_force > 1e-9)) return out;
   out.found = true;
   for (int j = 0; j < nj; ++j) out.torques[j] = std::clamp(glp_get_row_prim(lp, 7 + j), 0.0, 1.0) * pr.joints[j].max_effort;
-  for (int c = 0; c < nc; ++c)
-    for (int k = 0; k < m; ++k) out.forces[c] += std::max(0.0, glp_get_col_prim(lp, 1 + c * m + k)) * edges[c].col(k);
+  for (int g = 0; g < n_lambda; ++g) out.forces[gen[g].contact] += std::max(0.0, glp_get_col_prim(lp, 1 + g)) * gen[g].force;
   return out;
 }
 
@@ -259,11 +275,14 @@ void validateGraspForceProblem(const GraspForceProblem& pr, const std::vector<Wr
     const std::string f = "contacts[" + std::to_string(c) + "]";
     if (!isValidContact(fc.contact) || !fc.contact.t.allFinite())
       throw Error("grasp force problem", f + ": non-finite value or zero-length normal");
-    for (const auto& [j, col] : fc.jacobian) {
-      if (j < 0 || j >= static_cast<int>(pr.joints.size()))
-        throw Error("grasp force problem", f + ".jacobian: joint index " + std::to_string(j) + " out of range");
-      if (!finite3(col)) throw Error("grasp force problem", f + ".jacobian: not finite");
-    }
+    for (const auto* columns : {&fc.jacobian, &fc.angular_jacobian})
+      for (const auto& [j, col] : *columns) {
+        const std::string name = columns == &fc.jacobian ? ".jacobian" : ".angular_jacobian";
+        if (j < 0 || j >= static_cast<int>(pr.joints.size()))
+          throw Error("grasp force problem", f + name + ": joint index " + std::to_string(j) + " out of range");
+        if (!finite3(col)) throw Error("grasp force problem", f + name + ": not finite");
+      }
+    if (!(std::isfinite(fc.torsion) && fc.torsion >= 0.0)) throw Error("grasp force problem", f + ".torsion: must be finite and >= 0");
   }
   for (std::size_t w = 0; w < wrenches.size(); ++w)
     if (!wrenches[w].allFinite()) throw Error("grasp force problem", "wrenches[" + std::to_string(w) + "]: not finite");

@@ -35,6 +35,10 @@
 //   controlled hand that can also pull its fingers open is TorqueBound::kSymmetric,
 //   |tau_j| <= tau_max_j (Lippiello et al.'s box).
 // - Contacts on links no listed joint moves (a palm) carry any force: the arm holds them.
+// - A soft-finger contact (ForceContact::torsion = k > 0) can also twist the object about its
+//   normal, |tau_n| <= k f_n, coupled with friction as |f_t| / mu + |tau_n| / k <= f_n (two more
+//   columns per contact: the pure push with the twist +-k n; inscribed in the elliptic limit
+//   surface, so conservative).
 //
 // The LP for one wrench w, variables lambda >= 0 and eta >= 0 (the effort fraction):
 //     minimise   eta
@@ -83,6 +87,13 @@ struct ForceContact {
   /// (joint index into GraspForceProblem::joints, column J_cj of the contact point's linear
   /// Jacobian in frame O [m/rad or m/m]): tau_j += J_cj . f_c. Empty: a palm contact.
   std::vector<std::pair<int, Eigen::Vector3d>> jacobian;
+  /// Soft-finger contact (a pad pressing over a small patch): the largest twist about the normal
+  /// per unit normal force, k [m], |tau_n| <= k f_n (a disc of radius a under uniform pressure:
+  /// k = (2/3) mu a). 0: a point contact, no twist.
+  double torsion = 0.0;
+  /// (joint index, the joint's axis in frame O for a revolute joint, zero for a prismatic one):
+  /// tau_j += A_cj . twist, the twist's load on the finger. Only read when torsion > 0.
+  std::vector<std::pair<int, Eigen::Vector3d>> angular_jacobian;
 };
 
 struct GraspForceProblem {

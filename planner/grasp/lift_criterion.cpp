@@ -104,6 +104,10 @@ GraspForceProblem LiftCriterion::problem(const std::vector<LiftHand>& hands) con
       ForceContact fc;
       fc.contact.p = X_OW_ * c.p_W;
       fc.contact.n = R_OW * c.n_W;
+      // A pad presses over a patch (the simulator's soft-finger contact, simulation.h): it also
+      // resists a twist about the normal, up to (2/3) mu a per newton.
+      const bool soft = hand.contact_model == ContactModel::Patch;
+      if (soft) fc.torsion = 2.0 / 3.0 * pyramid_.mu * hand.patch_radius;
       for (const auto& finger : hand.fingers)
         for (const auto& fj : finger.joints) {
           if (c.link < 0 || !model.isAncestorJoint(fj.joint, c.link)) continue;
@@ -119,6 +123,7 @@ GraspForceProblem LiftCriterion::problem(const std::vector<LiftHand>& hands) con
           const Eigen::Vector3d a_W = X_WJ.linear() * j.axis;
           const Eigen::Vector3d col_W = j.type == JointType::Prismatic ? a_W : Eigen::Vector3d(a_W.cross(c.p_W - X_WJ.translation()));
           fc.jacobian.emplace_back(index[fj.joint], R_OW * col_W);
+          if (soft) fc.angular_jacobian.emplace_back(index[fj.joint], j.type == JointType::Prismatic ? Eigen::Vector3d::Zero() : Eigen::Vector3d(R_OW * a_W));
         }
       pr.contacts.push_back(std::move(fc));
     }

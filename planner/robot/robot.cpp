@@ -112,7 +112,7 @@ void checkGripEffort(const Joint& joint, double grip, const YamlReader& field) {
 
 HandSpec readHand(Robot& robot, const std::string& name, const YamlReader& h) {
   RobotModel& m = robot.model;
-  h.allowKeys({"groups", "base_link", "tcp", "gcp", "approach", "static_links", "fingers", "contact_links", "contact_model", "patch_points",
+  h.allowKeys({"groups", "base_link", "tcp", "gcp", "approach", "static_links", "fingers", "contact_links", "contact_model", "patch_points", "patch_radius",
                "grip_effort", "preshapes"});
   HandSpec hand;
   hand.name = name;
@@ -185,6 +185,11 @@ HandSpec readHand(Robot& robot, const std::string& name, const YamlReader& h) {
   if (h.has("patch_points")) {
     hand.patch_points = h["patch_points"].integer();
     if (hand.patch_points < 1 || hand.patch_points > 16) h["patch_points"].fail("expected 1-16");
+  }
+  if (h.has("patch_radius")) {
+    hand.patch_radius = h["patch_radius"].number();
+    // A pad patch wider than 5 cm is no finger contact; 0 is a point contact.
+    if (!(hand.patch_radius >= 0.0 && hand.patch_radius <= 0.05)) h["patch_radius"].fail("expected a radius in [0, 0.05] m");
   }
 
   const YamlReader preshapes = h["preshapes"];

@@ -59,6 +59,10 @@ struct HandSpec {
   std::vector<int> contact_links;  ///< finger links whose object contacts count
   ContactModel contact_model = ContactModel::Point;
   int patch_points = 4;            ///< most contacts per link with ContactModel::Patch
+  /// m, ContactModel::Patch: the radius a of the patch over which a pad presses (a soft-finger
+  /// contact: it resists a twist about the normal of up to (2/3) mu a times its normal force).
+  /// The simulator's pads and the lift criterion's contacts both use it (robots/README.md).
+  double patch_radius = 0.005;
   std::vector<Preshape> preshapes; ///< preshapes[0] is the default
   std::vector<int> links;          ///< every link of the hand: the static ones and all below a finger joint
 

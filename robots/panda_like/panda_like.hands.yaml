@@ -37,6 +37,8 @@ hands:
     # Flat pads touch along a line or an area: several contacts per pad (robots/README.md).
     contact_model: patch
     patch_points: 4
+    # The pad presses over a disc of this radius (soft-finger contact; robots/README.md, "Grip").
+    patch_radius: 0.005
     preshapes:
       open: {panda_finger_joint_left: 0.04, panda_finger_joint_right: 0.04}
 

@@ -185,7 +185,7 @@ struct Simulation::Impl {
     return compound;
   }
 
-  void buildRobot(const RobotModel& m, const std::set<int>& soft_links) {
+  void buildRobot(const RobotModel& m, const std::map<int, double>& soft_links) {
     const int nl = static_cast<int>(m.links.size());
     std::vector<bool> active(m.nq(), options.active_joints.empty());
     for (int qi : options.active_joints) {
@@ -313,8 +313,10 @@ struct Simulation::Impl {
       col->setRestitution(0.0);
       col->setRollingFriction(0.0);
       // Soft-finger links: torsional friction (2/3) a per unit μ of the other body (file comment).
-      const bool soft = std::any_of(g.links.begin(), g.links.end(), [&](const auto& lx) { return soft_links.count(lx.first) > 0; });
-      col->setSpinningFriction(soft ? 2.0 / 3.0 * options.contact_patch_radius : 0.0);
+      double patch_radius = 0.0;
+      for (const auto& lx : g.links)
+        if (const auto it = soft_links.find(lx.first); it != soft_links.end()) patch_radius = std::max(patch_radius, it->second);
+      col->setSpinningFriction(2.0 / 3.0 * patch_radius);
       col->setActivationState(DISABLE_DEACTIVATION);
       if (gi == 0) {
         col->setCollisionFlags(col->getCollisionFlags() | btCollisionObject::CF_STATIC_OBJECT);
@@ -509,10 +511,11 @@ Simulation::Simulation(const Scene& scene, const RobotModel& model, const SimOpt
   info.m_solverMode &= ~SOLVER_RANDMIZE_ORDER;  // deterministic constraint order (also Bullet's default)
 
   // Links of hands whose contacts are patches (flat pads): soft-finger contacts.
-  std::set<int> soft_links;
+  std::map<int, double> soft_links;  // link -> its hand's patch radius
   if (scene.robot && scene.robot->model.links.size() == model.links.size())
     for (const HandSpec& h : scene.robot->hands)
-      if (h.contact_model == ContactModel::Patch) soft_links.insert(h.contact_links.begin(), h.contact_links.end());
+      if (h.contact_model == ContactModel::Patch)
+        for (int l : h.contact_links) soft_links[l] = h.patch_radius;
   s.buildRobot(model, soft_links);
 
   // The target object (free_bodies[0]): a compound of convex pieces of the simulator mesh.

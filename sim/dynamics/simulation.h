@@ -49,7 +49,7 @@
 //    radius a under uniform pressure the friction torque about the normal is at most
 //    (2/3) μ a N. The contact links of such hands get Bullet's spinning friction (2/3) a; Bullet
 //    combines spinning friction as s_A μ_B + s_B μ_A, and every other body has s = 0, so a pad
-//    contact gets (2/3) a μ_object and nothing else changes. a = `contact_patch_radius` = 5 mm,
+//    contact gets (2/3) a μ_object and nothing else changes. a = the hand's `patch_radius` = 5 mm,
 //    a quarter of a 20 mm pad's width. Measured on panda_table_mug, seeds 1-20 planned, grip
 //    17.5 N: 3 of 20 held with a = 0, 13 with 2.5 mm, 14 with 5 mm, 15 with 10 mm. Point-contact
 //    hands (ARMAR-III's fingers) and all other links keep s = 0: Bullet's point contacts.
@@ -81,7 +81,6 @@ struct SimOptions {
   double gravity = 9.81;         ///< m/s^2, along -z of the world
   double robot_friction = 1.0;   ///< μ of every robot link (product rule: contact μ = μ_other)
   double hull_margin = 5e-4;     ///< m, Bullet margin of object hulls (the hulls are shrunk by it first)
-  double contact_patch_radius = 0.005;  ///< m, soft-finger patch radius a (patch hands; file comment)
   /// m, restObject(): the object returns to the world when a moving shape's bounding box comes
   /// this close to its own. Bullet makes contact points from 2 cm on (its contact breaking
   /// threshold), so the object is back before any contact with it could form; a shape would

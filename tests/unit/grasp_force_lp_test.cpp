@@ -97,6 +97,30 @@ TEST(GraspForceLp, WeakestFingerDecides) {
   EXPECT_NEAR(solveGraspForces(pr, {force(Eigen::Vector3d(0, 0, -W))}).margin, 2 * 0.5 * 4.0 / W, 1e-6);
 }
 
+// Two point contacts cannot resist a twist about the line between them: a weight hanging at a
+// distance d beside that line is never held. Soft-finger contacts (torsion k) resist it: each
+// pad carries W / 2 by friction and W d / 2 by twist, |f_t| / mu + |tau| / k <= f_n, so the
+// margin is exactly 2 mu k F / (W (k + mu d)) (the pyramid has edges along +-z, where the
+// linearisation is exact).
+TEST(GraspForceLp, SoftFingersResistTheTwistAboutThePinchLine) {
+  const double mu = 0.6, F = 20.0, W = 2.5, d = 0.05;
+  GraspForceProblem pr = pinch(mu, F);
+  pr.com = Eigen::Vector3d(0, d, 0);
+  const std::vector<Wrench> weight = {force(Eigen::Vector3d(0, 0, -W))};
+  EXPECT_EQ(solveGraspForces(pr, weight).margin, 0.0);
+  for (double k : {0.002, 0.01}) {
+    for (auto& c : pr.contacts) c.torsion = k;
+    const double expected = 2 * mu * k * F / (W * (k + mu * d));
+    EXPECT_NEAR(solveGraspForces(pr, weight).margin, expected, 1e-6 * expected) << k;
+  }
+  // Prismatic fingers: the twist loads no joint, the same margin with the (zero) angular columns.
+  pr.contacts[0].angular_jacobian = {{0, Eigen::Vector3d::Zero()}};
+  pr.contacts[1].angular_jacobian = {{1, Eigen::Vector3d::Zero()}};
+  EXPECT_NEAR(solveGraspForces(pr, weight).margin, 2 * mu * 0.01 * F / (W * (0.01 + mu * d)), 1e-6);
+  pr.contacts[0].torsion = -1.0;
+  EXPECT_THROW(solveGraspForces(pr, weight), Error);
+}
+
 /// The net wrench of contact forces about `com`.
 Wrench netWrench(const GraspForceProblem& pr, const std::vector<Eigen::Vector3d>& f) {
   Wrench w = Wrench::Zero();
