@@ -63,6 +63,9 @@ target_compile_definitions(e2e_tests PRIVATE GRASPSIM_SOURCE_DIR="${PROJECT_SOUR
 add_dependencies(e2e_tests graspsim)
 gtest_discover_tests(e2e_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} PROPERTIES LABELS e2e TIMEOUT 300 DISCOVERY_TIMEOUT 60)
 
+# tools/campaign and tools/report (label campaign): local pool, GNU parallel, Slurm, the page.
+add_subdirectory(campaign)
+
 # Benchmarks cannot rot: each runs once, minimally, as a smoke test.
 if(GRASPSIM_BUILD_BENCH)
   add_test(NAME bench_collision_smoke COMMAND bench_collision --benchmark_min_time=0.001 --benchmark_repetitions=1)
