@@ -117,6 +117,14 @@ class SpecErrors(Base):
         self.assertTrue(all(re.match(r"^reference_can\.grasp-rrt\.force-closure\.s[12]-[0-9a-f]{8}$", i) for i in a), a)
         b = self.job_ids(self.spec("b", extra="planners: [{planner: grasp-rrt, options: {grasp-probability: 0.2}}]\n"))
         self.assertEqual(len(set(a) & set(b)), 0, "changed options must give new ids")
+        # A planner or criterion limited to some scenes runs there only.
+        c = self.job_ids(self.spec("c", scenes="reference_can, compare_free", criteria="force-closure, "
+                                   "{name: q1, min-quality: 0.1, scenes: [compare_free]}",
+                                   extra="planners: [grasp-rrt, {planner: rrt, scenes: [compare_free]}]\n"))
+        self.assertEqual(sorted({re.sub(r"\.s\d+-.*", "", i) for i in c}),
+                         ["compare_free.grasp-rrt.force-closure", "compare_free.grasp-rrt.q1", "compare_free.rrt.force-closure",
+                          "compare_free.rrt.q1", "reference_can.grasp-rrt.force-closure"])
+        self.assertEqual(a, [i for i in c if i.startswith("reference_can.")], "ids must not depend on the other scenes")
 
 
 class LocalPool(Base):

@@ -4,7 +4,7 @@
     scenes: [kitchen_drawer_cup, reference_can]   # names in scenes/ or files (relative to the spec)
     planners:                      # default: [grasp-rrt]
       - grasp-rrt                  # a graspsim planner: grasp-rrt, bimanual, rrt, ik-rrt
-      - {name: rrt-50, planner: rrt, options: {grasp-count: 50}}
+      - {name: rrt-50, planner: rrt, options: {grasp-count: 50}, scenes: [reference_can]}
     criteria:                      # default: [force-closure]
       - force-closure
       - {name: rho-0.08, criterion: force-closure, min-quality: 0.08}
@@ -15,7 +15,8 @@
     job_timeout: 900               # wall seconds per job before it is killed and recorded as failed
 
 A planner's `options` are `graspsim plan` options without the dashes (true: a flag; false: left
-out); `args` is a list of raw extra arguments. A job is one (scene, planner, criterion, seed);
+out); `args` is a list of raw extra arguments. A planner or criterion with `scenes` applies to
+those of the spec's scenes only; the others apply to every scene. A job is one (scene, planner, criterion, seed);
 its id reads `scene.planner.criterion.sSEED-HASH`, the hash over everything that decides its
 result, so a job whose settings changed is not taken for done.
 Errors are SpecError("FILE: FIELD: what is wrong"), reported as one line with exit status 2.
@@ -107,8 +108,8 @@ class Spec:
             if not isinstance(p, dict):
                 self.fail(where, "must be a planner name or a mapping {name, planner, options, args}")
             for k in p:
-                if k not in ("name", "planner", "options", "args"):
-                    self.fail(f"{where}.{k}", "unknown field (expected name, planner, options, args)")
+                if k not in ("name", "planner", "options", "args", "scenes"):
+                    self.fail(f"{where}.{k}", "unknown field (expected name, planner, options, args, scenes)")
             planner = p.get("planner", p.get("name"))
             if planner not in PLANNERS:
                 self.fail(f"{where}.planner", f"unknown planner {planner!r} (expected one of {', '.join(PLANNERS)})")
@@ -138,7 +139,8 @@ class Spec:
             raw = p.get("args", []) or []
             if not isinstance(raw, list) or not all(isinstance(a, (str, int, float)) and not isinstance(a, bool) for a in raw):
                 self.fail(f"{where}.args", "must be a list of strings")
-            out.append({"name": name, "planner": planner, "args": args + [str(a) for a in raw]})
+            out.append({"name": name, "planner": planner, "args": args + [str(a) for a in raw],
+                        "scenes": self._only(p, where)})
         return out
 
     def _criteria(self, v):
@@ -152,8 +154,8 @@ class Spec:
             if not isinstance(c, dict):
                 self.fail(where, "must be force-closure, lift or a mapping {name, criterion, min-quality}")
             for k in c:
-                if k not in ("name", "criterion", "min-quality"):
-                    self.fail(f"{where}.{k}", "unknown field (expected name, criterion, min-quality)")
+                if k not in ("name", "criterion", "min-quality", "scenes"):
+                    self.fail(f"{where}.{k}", "unknown field (expected name, criterion, min-quality, scenes)")
             crit = c.get("criterion", "force-closure")
             if crit not in CRITERIA:
                 self.fail(f"{where}.criterion", f"unknown criterion {crit!r} (expected force-closure or lift)")
@@ -166,8 +168,21 @@ class Spec:
             if name in seen:
                 self.fail(f"{where}.name", f"'{name}' is used twice")
             seen.add(name)
-            out.append({"name": name, "criterion": crit, "min_quality": float(q)})
+            out.append({"name": name, "criterion": crit, "min_quality": float(q), "scenes": self._only(c, where)})
         return out
+
+    def _only(self, entry, where):
+        """An entry's optional `scenes`: the spec's scenes it applies to (None: all)."""
+        if "scenes" not in entry:
+            return None
+        v = entry["scenes"]
+        names = [n for n, _ in self.scenes]
+        if not isinstance(v, list) or not v:
+            self.fail(f"{where}.scenes", "must be a non-empty list of the spec's scene names")
+        for i, n in enumerate(v):
+            if n not in names:
+                self.fail(f"{where}.scenes[{i}]", f"'{n}' is not one of the spec's scenes ({', '.join(names)})")
+        return set(v)
 
     def _seeds(self, v):
         if isinstance(v, list):
@@ -218,7 +233,11 @@ class Spec:
         out = []
         for scene, scene_path in self.scenes:
             for p in self.planners:
+                if p["scenes"] is not None and scene not in p["scenes"]:
+                    continue
                 for c in self.criteria:
+                    if c["scenes"] is not None and scene not in c["scenes"]:
+                        continue
                     for seed in self.seeds:
                         job = {"scene": scene, "scene_file": scene_path, "planner_name": p["name"], "planner": p["planner"],
                                "planner_args": p["args"], "criterion_name": c["name"], "criterion": c["criterion"],

@@ -1,0 +1,18 @@
+# The paper's Table I and Table II rows, 50 seeds each, for tools/report's side-by-side tables.
+# Long: a few hours on two cores (the baselines plan 50 or 200 grasps per query, as the paper).
+#   tools/campaign run tools/campaigns/paper-tables.yaml && tools/report out/campaign/paper-tables --out out/report/paper
+name: paper-tables
+scenes: [kitchen_drawer_cup, sideboard_wok, sideboard_bowl_ketchup, bike, compare_free, compare_obstacle]
+planners:
+  - grasp-rrt                                       # the bimanual one on the two-hand scenes
+  - {name: bimanual-single-fc, planner: bimanual, options: {single-hand-force-closure: true}, scenes: [sideboard_wok]}
+  - {name: rrt-50, planner: rrt, options: {grasp-count: 50}, scenes: [compare_free]}
+  - {name: ik-rrt-50, planner: ik-rrt, options: {grasp-count: 50}, scenes: [compare_free]}
+  - {name: rrt-200, planner: rrt, options: {grasp-count: 200}, scenes: [compare_obstacle]}
+  - {name: ik-rrt-200, planner: ik-rrt, options: {grasp-count: 200}, scenes: [compare_obstacle]}
+criteria:
+  - force-closure
+  - {name: rho-0.08, criterion: force-closure, min-quality: 0.08, scenes: [kitchen_drawer_cup]}
+seeds: {first: 1, count: 50}
+budget: {timeout: 30}
+steps: [plan, validate, simulate, render]
