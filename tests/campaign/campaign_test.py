@@ -224,15 +224,31 @@ class Slurm(Base):
                 cluster.start()
             except slurm_local.Unavailable as e:
                 skip(f"no local Slurm: {e}")
-            spec = self.spec(seeds="{first: 1, count: 3}")
+            spec = self.spec(seeds="{first: 1, count: 4}")
+            # Submit, cancel the array once the first job has its line, submit the same script again.
+            r = self.campaign("slurm", spec, "--out", self.out, "--tasks", 2, "--submit", env=cluster.env, timeout=60)
+            self.assertEqual(r.returncode, 0, r.stderr + r.stdout)
+            array = re.search(r"submitted Slurm job (\d+)", r.stdout).group(1)
+            deadline = time.monotonic() + 60
+            while time.monotonic() < deadline and not store.latest(self.out)[0]:
+                time.sleep(0.2)
+            subprocess.run(["scancel", array], env=cluster.env, check=True)
+            while time.monotonic() < deadline and subprocess.run(["squeue", "-h", "-j", array], env=cluster.env,
+                                                                 capture_output=True, text=True).stdout.strip():
+                time.sleep(0.2)
+            first, bad = store.latest(self.out)
+            self.assertEqual(bad, 0)
+            self.assertGreaterEqual(len(first), 1)
+            self.assertLess(len(first), 4, "the array finished before the cancel: nothing left to resume")
             r = self.campaign("slurm", spec, "--out", self.out, "--tasks", 2, "--submit", "--wait", env=cluster.env,
                               timeout=120)
             self.assertEqual(r.returncode, 0, r.stderr + r.stdout)
-            self.assertIn("submitted Slurm job", r.stdout)
             recs = self.assert_complete(spec, self.out)
             self.assertTrue(all(x["ok"] for x in recs))
-            self.assertEqual(sorted(re.sub(r"-\d+-(\d)-.*", r"-\1", os.path.basename(p)) for p in store.shard_files(self.out)),
-                             ["slurm-0", "slurm-1"])
+            for x in recs:
+                if x["id"] in first:  # finished before the cancel: not run again
+                    self.assertEqual(x["finished_at"], first[x["id"]]["finished_at"])
+            self.assertTrue(all(os.path.basename(p).startswith("slurm-") for p in store.shard_files(self.out)))
             with open(os.path.join(self.out, "campaign.sbatch")) as f:
                 self.assertIn("#SBATCH --array=0-1", f.read())
         finally:
