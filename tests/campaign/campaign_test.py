@@ -47,7 +47,11 @@ class Base(unittest.TestCase):
         if not os.environ.get("GRASPSIM") or not os.access(os.environ["GRASPSIM"], os.X_OK):
             self.fail("set GRASPSIM to the graspsim program (ctest does)")
         os.makedirs(KEEP, exist_ok=True)
-        self.dir = tempfile.mkdtemp(prefix=self.id().split(".")[-1] + "-", dir=KEEP)
+        name = self.id().split(".")[-1]
+        for old in os.listdir(KEEP):  # the previous run's folder of this test
+            if old.startswith(name + "-"):
+                shutil.rmtree(os.path.join(KEEP, old), ignore_errors=True)
+        self.dir = tempfile.mkdtemp(prefix=name + "-", dir=KEEP)
         self.out = os.path.join(self.dir, "out")
 
     def spec(self, name="t", scenes="reference_can", criteria="force-closure", seeds="{first: 1, count: 2}",
