@@ -65,7 +65,9 @@ class LiftTrial {
 
   void setUpArms(const std::string& where);
   void setUpFingers();
-  void balanceSqueeze(const std::string& where);
+  GraspForceProblem plannedForceProblem(const std::string& where) const;
+  void predictLiftMargin(const GraspForceProblem& problem);
+  void balanceSqueeze(const GraspForceProblem& problem);
 
   bool approach();
   bool close();
@@ -174,7 +176,13 @@ LiftTrial::LiftTrial(const Scene& scene, const Plan& plan, const LiftTestOptions
   setUpArms(where);
   setUpFingers();
   v_.squeeze = toString(opt.squeeze);
-  if (opt.squeeze == SqueezeMode::Balanced) balanceSqueeze(where);
+  if (!(opt.squeeze_floor >= 0.0 && opt.squeeze_floor <= 1.0))
+    throw Error("squeeze_floor", "must be in [0, 1], got " + fmt(opt.squeeze_floor));
+  {
+    const GraspForceProblem problem = plannedForceProblem(where);
+    predictLiftMargin(problem);
+    if (opt.squeeze == SqueezeMode::Balanced) balanceSqueeze(problem);
+  }
   SimOptions so = opt.sim;
   so.q_initial = q_cmd_;
   if (opt.lock_unused_joints) {
@@ -259,20 +267,10 @@ void LiftTrial::setUpFingers() {
   }
 }
 
-// The balanced squeeze for the planned contacts at the planned grasp configuration (lift_test.h,
-// phase 2). One hand only: the hands of a bimanual grasp press against each other through the
-// object and the position-controlled arms hold them apart, so neither hand pushes the object
-// away; balancing the union of both hands' contacts measured worse (lift_test.h). The hand
-// mutations of the negative tests keep the full grip: they ask whether a broken grasp can hold
-// at all.
-void LiftTrial::balanceSqueeze(const std::string& where) {
-  if (opt_.mutation != HandMutation::None) return;
-  if (hands_.size() > 1) {
-    v_.squeeze = "saturated (bimanual)";
-    return;
-  }
-  if (!(opt_.squeeze_floor >= 0.0 && opt_.squeeze_floor <= 1.0))
-    throw Error("squeeze_floor", "must be in [0, 1], got " + fmt(opt_.squeeze_floor));
+// The grasp force problem of the planned contacts at the planned grasp configuration, every
+// hand's contacts together (the lift criterion's own problem, grasp/lift_criterion.h), within the
+// efforts this replay closes with (the hand description's grip, or the override).
+GraspForceProblem LiftTrial::plannedForceProblem(const std::string& where) const {
   const LiftCriterion criterion(scene_);
   const Eigen::VectorXd q_grasp = render::planConfiguration(scene_, plan_, render::PlanState::Grasp, where);
   std::vector<LiftHand> hands;
@@ -287,11 +285,31 @@ void LiftTrial::balanceSqueeze(const std::string& where) {
       hand.contacts.push_back(c);
     }
   }
-  // Within the efforts this replay closes with (the hand description's grip, or the override).
   GraspForceProblem problem = criterion.problem(hands);
   for (ForceJoint& j : problem.joints)
     for (const FingerCommand& c : fingers_)
       if (jointOf(c.q).name == j.name) j.max_effort = c.effort;
+  return problem;
+}
+
+// The lift criterion's margin of the planned contacts, whatever criterion planned them: the
+// prediction the replay then tests (LiftVerdict::planned_lift_margin).
+void LiftTrial::predictLiftMargin(const GraspForceProblem& problem) {
+  const LiftCriterion criterion(scene_);
+  v_.planned_lift_margin = solveGraspForces(problem, criterion.wrenches()).margin;
+}
+
+// The balanced squeeze (lift_test.h, phase 2). One hand only: the hands of a bimanual grasp
+// press against each other through the object and the position-controlled arms hold them apart,
+// so neither hand pushes the object away; balancing the union of both hands' contacts measured
+// worse (lift_test.h). The hand mutations of the negative tests keep the full grip: they ask
+// whether a broken grasp can hold at all.
+void LiftTrial::balanceSqueeze(const GraspForceProblem& problem) {
+  if (opt_.mutation != HandMutation::None) return;
+  if (hands_.size() > 1) {
+    v_.squeeze = "saturated (bimanual)";
+    return;
+  }
   const SqueezeResult squeeze = balancedSqueeze(problem);
   if (!squeeze.found) {
     v_.squeeze = "saturated (no balanced squeeze for the planned contacts)";
@@ -720,6 +738,7 @@ std::string verdictToJson(const LiftVerdict& v, bool include_frames) {
   j["closing_displacement_m"] = v.closing_displacement_m;
   j["lift_overrun_s"] = v.lift_overrun_s;
   j["squeeze"] = v.squeeze;
+  j["planned_lift_margin"] = v.planned_lift_margin ? nlohmann::ordered_json(*v.planned_lift_margin) : nlohmann::ordered_json(nullptr);
   j["hand_rise_m"] = v.hand_rise_m;
   j["hand_rise_commanded_m"] = v.hand_rise_commanded_m;
   j["lift_tracking_error_rad"] = v.lift_tracking_error_rad;

@@ -206,6 +206,10 @@ struct LiftVerdict {
   /// The squeeze the replay used: "balanced", "saturated", or "saturated (...)" when a hand's
   /// planned contacts admit no balanced squeeze.
   std::string squeeze;
+  /// The lift criterion's margin (grasp/lift_criterion.h) of the planned contacts at this
+  /// replay's grip, computed whatever criterion planned the grasp: the prediction the replay
+  /// tests (>= 1: predicted to hold).
+  std::optional<double> planned_lift_margin;
   double hand_rise_m = 0.0;           ///< rise of the lowest hand's GCP over the lift (measured)
   double hand_rise_commanded_m = 0.0; ///< the same at the commanded configuration
   double lift_tracking_error_rad = 0; ///< max |commanded - measured| of the arm joints during the lift

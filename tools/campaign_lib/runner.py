@@ -110,7 +110,7 @@ def run_job(job, out, graspsim):
                                               "approach_sphere_counts")}
         rec["stats"]["extra"] = s.get("extra", {})
         g = p.get("grasp", {}) if p["status"] == "success" else {}
-        rec["quality"], rec["lift_margin"] = g.get("quality"), g.get("lift_margin")
+        rec["quality"], rec["lift_margin"], rec["epsilon"] = g.get("quality"), g.get("lift_margin"), g.get("epsilon")
         success = p["status"] == "success"
         simulate = success and "simulate" in job["steps"]
         if success and "validate" in job["steps"]:
