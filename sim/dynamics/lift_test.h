@@ -48,8 +48,9 @@
 //     gripper's two equal pads are balanced either way (panda_table_mug: 0.1 mm, 4 of 8 held
 //     in both modes). Bimanual grasps squeeze saturated: their hands press against each other
 //     through the object while the arms hold them apart. Balancing the union of both hands'
-//     contacts instead moved the wok 1.4 mm instead of 12.9 mm (median, seeds 1-8) but held 2
-//     of 8 instead of 4: less grip for a 1.2 kg load.
+//     contacts instead moved the wok 1.4 mm instead of 12.9 mm (median) but held fewer: lift-
+//     criterion plans, seeds 1-10, sideboard_wok 7 of 10 instead of 10, sideboard_bowl_ketchup
+//     6 instead of 5 (its closing pushes of 40-76 mm fell to 0.2-10 mm in 8 of 10).
 //  3. settle   — `settle_time` with everything held.
 //  4. lift     — the hands' GCPs move up along world z by the scene's lift height with a
 //     trapezoidal speed profile (<= `lift_speed` = 0.1 m/s) through the arm Jacobian (damped
