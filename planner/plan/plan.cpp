@@ -1,5 +1,6 @@
 #include "plan/plan.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -196,6 +197,70 @@ const std::map<std::string, double>& closedFingerValues(const Plan& plan, std::s
   return own.empty() ? plan.grasp.hand_joint_values : own;
 }
 
+const std::vector<PlanContact>& plannedContacts(const Plan& plan, std::size_t i) {
+  const auto& own = plan.arms[i].grasp.contacts;
+  return own.empty() ? plan.grasp.contacts : own;
+}
+
+std::vector<PlanContact> allPlannedContacts(const Plan& plan) {
+  if (!plan.grasp.contacts.empty()) return plan.grasp.contacts;
+  std::vector<PlanContact> out;
+  for (const PlanArm& arm : plan.arms) out.insert(out.end(), arm.grasp.contacts.begin(), arm.grasp.contacts.end());
+  return out;
+}
+
+namespace {
+
+bool sameContact(const PlanContact& a, const PlanContact& b) { return a.p == b.p && a.n == b.n && a.link == b.link; }
+
+/// The first field in which two grasps differ (".contacts[2]", ".epsilon"), "" when they agree.
+std::string graspDifference(const PlanGrasp& a, const PlanGrasp& b) {
+  if (a.hand != b.hand) return ".hand";
+  if (a.preshape != b.preshape) return ".preshape";
+  for (const auto& [name, v] : a.hand_joint_values)
+    if (auto it = b.hand_joint_values.find(name); it == b.hand_joint_values.end() || it->second != v)
+      return ".hand_joint_values." + name;
+  for (const auto& [name, v] : b.hand_joint_values)
+    if (!a.hand_joint_values.count(name)) return ".hand_joint_values." + name;
+  if (a.contacts.size() != b.contacts.size()) return ".contacts";
+  for (std::size_t i = 0; i < a.contacts.size(); ++i)
+    if (!sameContact(a.contacts[i], b.contacts[i])) return ".contacts[" + std::to_string(i) + "]";
+  if (a.epsilon != b.epsilon) return ".epsilon";
+  if (a.quality != b.quality) return ".quality";
+  if (a.force_closure != b.force_closure) return ".force_closure";
+  if (a.lift_margin != b.lift_margin) return ".lift_margin";
+  return "";
+}
+
+}  // namespace
+
+void checkGraspCopies(const Plan& plan, const std::string& where) {
+  if (plan.arms.size() == 1) {
+    const std::string d = graspDifference(plan.grasp, plan.arms[0].grasp);
+    if (!d.empty())
+      throw Error(where, "grasp" + d + ": differs from arms[0].grasp" + d +
+                             "; a single-arm plan's grasp is arms[0]'s, and its two copies must agree");
+    return;
+  }
+  std::vector<PlanContact> arm_contacts;
+  for (std::size_t k = 0; k < plan.arms.size(); ++k) {
+    const PlanGrasp& own = plan.arms[k].grasp;
+    const std::string field = "arms[" + std::to_string(k) + "].grasp";
+    for (const auto& [name, v] : own.hand_joint_values)
+      if (auto it = plan.grasp.hand_joint_values.find(name); it == plan.grasp.hand_joint_values.end() || it->second != v)
+        throw Error(where, "grasp.hand_joint_values." + name + ": differs from " + field + ".hand_joint_values." + name +
+                               "; the combined grasp holds each hand's finger values unchanged");
+    arm_contacts.insert(arm_contacts.end(), own.contacts.begin(), own.contacts.end());
+  }
+  // An older plan may keep its contacts in one place only; where both have them they agree.
+  if (plan.grasp.contacts.empty() || arm_contacts.empty()) return;
+  const bool same = arm_contacts.size() == plan.grasp.contacts.size() &&
+                    std::equal(arm_contacts.begin(), arm_contacts.end(), plan.grasp.contacts.begin(), sameContact);
+  if (!same)
+    throw Error(where, "grasp.contacts: differs from the arms' grasp contacts; the combined grasp holds the arms' "
+                       "contacts in arm order");
+}
+
 std::string planToJson(const Plan& plan) {
   json j;
   j["format"] = Plan::kFormat;
@@ -258,6 +323,16 @@ Plan planFromJson(const std::string& text, const std::string& where) {
   const Reader arms = r.child("arms");
   for (std::size_t i = 0; i < arms.size(); ++i) p.arms.push_back(readArm(arms.at(i)));
   p.grasp = readGrasp(r.child("grasp"));
+  // A single-arm plan's top-level fields are copies of arms[0]'s (plan.h): the copies agree,
+  // or the file is refused, so that an edit of one copy is never silently ignored.
+  if (p.arms.size() == 1) {
+    const json& arm = j.at("arms").at(0);
+    for (const char* key : {"hand", "group", "joint_names", "path", "pruned_path"})
+      if (j.contains(key) && (!arm.contains(key) || j.at(key) != arm.at(key)))
+        r.child(key).fail(std::string("differs from arms[0].") + key +
+                          "; a single-arm plan's top-level fields are copies of arms[0]'s, and the copies must agree");
+  }
+  checkGraspCopies(p, where);
   if (r.has("stats")) {
     const Reader s = r.child("stats");
     p.stats = readStats(s);

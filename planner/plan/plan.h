@@ -3,13 +3,25 @@
 // A plain struct with a versioned JSON round trip (format 1). World frame, SI units.
 //
 // Single-arm plans fill `arms` with one entry; bimanual plans with two ("left", "right") and
-// the combined grasp in `grasp`. The top-level joint_names / path / pruned_path mirror arms[0]
-// for single-arm plans, as the layout asks.
+// the combined grasp in `grasp`.
 //
-// Bimanual plans (planner "bimanual-grasp-rrt"): arms[k].grasp is hand k's own grasp (its
-// contacts, closed finger values and its own ε, ϱ, force closure); `grasp` is the two-handed
-// grasp (hand "both", the union of both hands' contacts and finger values, ε, ϱ and force closure
-// of the union); `stats` sums both sides' figures (times are thread-seconds: with two threads
+// One fact, one home. arms[i] is where arm i's hand, group, joints, paths and grasp live. Two
+// kinds of copies exist in files, for readers that want a plan's grasp without knowing how many
+// arms it has, and every graspsim reader treats them by one rule:
+//  - single-arm plans: the top-level hand, group, joint_names, path, pruned_path and grasp are
+//    copies of arms[0]'s (readers outside graspsim expect them there). They must agree: planFromJson
+//    refuses a file whose copies differ, naming the field, so a tool that edits one copy only
+//    is told so instead of being silently ignored; in memory Plan::grasp is the same copy, and
+//    checkPlanForScene refuses a plan whose grasp differs from arms[0].grasp.
+//  - bimanual plans (planner "bimanual-grasp-rrt"): arms[k].grasp is hand k's own grasp (its
+//    contacts, closed finger values and its own ε, ϱ, force closure); `grasp` is the two-handed
+//    grasp (hand "both", the union of both hands' contacts and finger values, ε, ϱ and force
+//    closure of the union). The union must agree with the arms' grasps: each arm's finger values
+//    appear in it unchanged, and its contacts are the arms' contacts in arm order.
+// Per-arm facts are read through closedFingerValues() and plannedContacts(), which also read
+// older bimanual plans whose arms carry no grasp of their own (then the union is the only copy).
+//
+// `stats` of a bimanual plan sums both sides' figures (times are thread-seconds: with two threads
 // rrt + approach + score can exceed total) plus the pairing figures in stats.extra, and
 // `hand_stats` (JSON: stats.hands.<hand>) keeps each side's own figures.
 
@@ -74,7 +86,7 @@ struct Plan {
   unsigned long long seed = 0;
   std::map<std::string, double> options;  ///< the planner options used (numbers; flags as 0/1)
   std::vector<PlanArm> arms;
-  PlanGrasp grasp;  ///< the grasp (single arm: arms[0].grasp; bimanual: the union)
+  PlanGrasp grasp;  ///< the grasp (single arm: a copy of arms[0].grasp; bimanual: the union)
   PlanStats stats;
   std::map<std::string, PlanStats> hand_stats;  ///< bimanual: each side's own figures, by hand (JSON stats.hands)
   PlanSearch search;
@@ -82,13 +94,23 @@ struct Plan {
   bool success() const { return status == "success"; }
 };
 
-/// JSON text of a plan (pretty-printed).
 /// The closed finger values of arm `i`, as every reader takes them: the arm's own grasp, else
 /// (an older bimanual plan) the plan's combined one.
 const std::map<std::string, double>& closedFingerValues(const Plan& plan, std::size_t i);
+/// The planned contacts of arm `i`, by the same rule.
+const std::vector<PlanContact>& plannedContacts(const Plan& plan, std::size_t i);
+/// Every planned contact of the plan: the combined grasp's, else the arms' in arm order.
+std::vector<PlanContact> allPlannedContacts(const Plan& plan);
 
+/// Throws Error naming `where` and the field when the plan's grasp copies disagree (the rule
+/// above): a single-arm plan whose `grasp` differs from arms[0].grasp, a bimanual plan whose
+/// combined grasp does not hold an arm's finger values or contacts.
+void checkGraspCopies(const Plan& plan, const std::string& where);
+
+/// JSON text of a plan (pretty-printed).
 std::string planToJson(const Plan& plan);
-/// Parses a plan; throws Error naming `where` (a file name) and the field on bad input.
+/// Parses a plan; throws Error naming `where` (a file name) and the field on bad input, also
+/// when the copies of a fact disagree (the rule above).
 Plan planFromJson(const std::string& text, const std::string& where);
 /// File variants.
 void savePlan(const Plan& plan, const std::string& path);

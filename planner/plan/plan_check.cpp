@@ -99,6 +99,8 @@ void checkPlanForScene(const Scene& scene, const Plan& plan, const std::string& 
         throw Error(where, field + ".grasp.hand_joint_values: " + name + " = " + fmt(v) + " is outside its limits");
     }
   }
+  // Last, so that a plan edited in one copy only is named by what is wrong with that copy first.
+  checkGraspCopies(plan, where);
 }
 
 }  // namespace graspsim

@@ -28,7 +28,8 @@ inline constexpr double kPlanLimitTolerance = 1e-6;
 /// task does not use, the same hand twice; joints that are unknown, fixed, or do not move the
 /// arm's hand (another arm's joints, finger joints); waypoints of the wrong width, not finite or
 /// outside the limits; a path that does not start at the scene's start configuration; a
-/// preshape the hand does not have; finger values for joints that are not the hand's fingers.
+/// preshape the hand does not have; finger values for joints that are not the hand's fingers;
+/// grasp copies that disagree (checkGraspCopies, plan.h).
 void checkPlanForScene(const Scene& scene, const Plan& plan, const std::string& where,
                        PlanRequirement requirement = PlanRequirement::Success);
 

@@ -26,13 +26,15 @@ inline int plannedPreshape(const HandSpec& hand, const PlanArm& arm) {
   return 0;
 }
 
-inline MatchedArm matchArm(const Scene& scene, const PlanArm& arm, const std::string& plan_file) {
+/// Arm `i` of the plan; its closed finger values as every reader takes them (closedFingerValues).
+inline MatchedArm matchArm(const Scene& scene, const Plan& plan, std::size_t i, const std::string& plan_file) {
+  const PlanArm& arm = plan.arms[i];
   MatchedArm m;
   const RobotModel& model = scene.robot->model;
   m.hand = scene.robot->findHand(arm.hand);
   if (!m.hand) throw Error(plan_file, "arms: the scene's robot has no hand '" + arm.hand + "'");
   m.group = makeJointGroup(model, arm.group.empty() ? "plan" : arm.group, arm.joint_names, plan_file + ": joint_names");
-  for (const auto& [name, v] : arm.grasp.hand_joint_values) {
+  for (const auto& [name, v] : closedFingerValues(plan, i)) {
     const int j = model.findJoint(name);
     if (j < 0 || !model.joints[j].movable()) throw Error(plan_file, "grasp.hand_joint_values: unknown joint '" + name + "'");
     m.finger_values.emplace_back(model.joints[j].q_index, v);

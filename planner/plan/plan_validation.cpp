@@ -27,8 +27,9 @@ std::vector<std::string> planProblems(const std::shared_ptr<const Scene>& scene_
   const CollisionReport start = world.check(scene.q_start);
   if (!start.valid) problems.push_back("start configuration: " + start.describe());
   if (!plan.success()) problems.push_back("plan status is '" + plan.status + "'");
-  for (const PlanArm& arm : plan.arms) {
-    const MatchedArm matched = matchArm(scene, arm, plan_file);
+  for (std::size_t k = 0; k < plan.arms.size(); ++k) {
+    const PlanArm& arm = plan.arms[k];
+    const MatchedArm matched = matchArm(scene, plan, k, plan_file);
     // Waypoints and edges with the hand open as planned: the start with its preshape.
     Eigen::VectorXd q_open = scene.q_start;
     applyPreshape(*matched.hand, plannedPreshape(*matched.hand, arm), q_open);
@@ -43,7 +44,7 @@ std::vector<std::string> planProblems(const std::shared_ptr<const Scene>& scene_
       }
     }
     // The closed hand at the grasp: everything but the object.
-    if (!arm.pruned_path.empty() && !arm.grasp.hand_joint_values.empty()) {
+    if (!arm.pruned_path.empty() && !matched.finger_values.empty()) {
       Eigen::VectorXd q = validator.fullConfiguration(arm.pruned_path.back());
       for (const auto& [qi, v] : matched.finger_values) q[qi] = v;
       CheckFilter filter;
@@ -61,7 +62,7 @@ std::vector<std::string> simultaneousMotionProblems(const std::shared_ptr<const 
   std::vector<std::string> problems;
   if (plan.arms.size() < 2) return problems;
   std::vector<MatchedArm> matched;
-  for (const PlanArm& arm : plan.arms) matched.push_back(matchArm(*scene, arm, plan_file));
+  for (std::size_t k = 0; k < plan.arms.size(); ++k) matched.push_back(matchArm(*scene, plan, k, plan_file));
   Eigen::VectorXd q_open = scene->q_start;
   std::vector<ArmMotion> arms;
   for (std::size_t k = 0; k < plan.arms.size(); ++k) {

@@ -277,7 +277,7 @@ void LiftTrial::balanceSqueeze(const std::string& where) {
   const Eigen::VectorXd q_grasp = render::planConfiguration(scene_, plan_, render::PlanState::Grasp, where);
   std::vector<LiftHand> hands;
   for (std::size_t i = 0; i < hands_.size(); ++i) {
-    const auto& planned = plan_.arms[i].grasp.contacts.empty() ? plan_.grasp.contacts : plan_.arms[i].grasp.contacts;
+    const auto& planned = plannedContacts(plan_, i);
     LiftHand& hand = hands.emplace_back(LiftHand{hands_[i], q_grasp, {}});
     for (const PlanContact& pc : planned) {
       GraspContactPoint c;

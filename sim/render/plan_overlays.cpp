@@ -216,9 +216,7 @@ Overlays planOverlays(const Scene& scene, const Plan& plan, const std::vector<Ov
         break;
       }
       case Overlay::Cones: {
-        std::vector<PlanContact> contacts = plan.grasp.contacts;
-        if (contacts.empty())
-          for (const PlanArm& arm : plan.arms) contacts.insert(contacts.end(), arm.grasp.contacts.begin(), arm.grasp.contacts.end());
+        const std::vector<PlanContact> contacts = allPlannedContacts(plan);
         if (contacts.empty()) throw Error(where, "grasp.contacts is empty: nothing to draw for --overlay cones");
         const auto cones = frictionCones(contacts, scene.object.friction, style.cone_height_m, style.cone_rgba);
         out.solids.insert(out.solids.end(), cones.begin(), cones.end());

@@ -328,9 +328,10 @@ TEST(Cli, BadInputTriedAtScaleGivesExit2AndOneLine) {
       {"validate " + free_scene + " " + planWith("start_only.json", [](auto& j) {
          auto& path = j["arms"][0]["pruned_path"];
          path = nlohmann::json::array({path[0]});
+         j["pruned_path"] = path;  // a single-arm plan's top-level copy agrees with arms[0]'s
        }),
        "start_only.json: arms[0].pruned_path: only the start configuration"},
-      {"validate " + free_scene + " " + planWith("left.json", [](auto& j) { j["arms"][0]["joint_names"][3] = "Shoulder_1_L"; }),
+      {"validate " + free_scene + " " + planWith("left.json", [](auto& j) { j["joint_names"][3] = j["arms"][0]["joint_names"][3] = "Shoulder_1_L"; }),
        "left.json: arms[0].joint_names: 'Shoulder_1_L' does not move hand 'right'"},
       {"validate " + q(src("scenes/reference_can.yaml")) + " " + plan, "compare_free.plan.json: scene: the plan is for"},
       {"validate " + free_scene + " " + q((dir / "huge.json").string()), "huge.json: malformed JSON"},

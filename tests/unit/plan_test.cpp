@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
 #include "plan/plan.h"
 #include "test_util.h"
 
@@ -72,6 +74,58 @@ TEST(PlanJson, BadPlansNameTheField) {
   bad_status.replace(bad_status.find("\"success\""), 9, "\"maybe\"");
   EXPECT_NE(test::errorOf([&] { planFromJson(bad_status, "p.json"); }).find("p.json: status: expected success or timeout"),
             std::string::npos);
+}
+
+TEST(PlanJson, TheCopiesOfAFactMustAgree) {
+  // A single-arm plan's top-level grasp and paths are copies of arms[0]'s: an edit of one copy
+  // only is refused by name instead of being silently ignored by readers of the other.
+  const nlohmann::json good = nlohmann::json::parse(planToJson(samplePlan()));
+  nlohmann::json j = good;
+  j["grasp"]["contacts"][0]["p"][0] = 0.5;
+  EXPECT_NE(test::errorOf([&] { planFromJson(j.dump(), "p.json"); })
+                .find("p.json: grasp.contacts[0]: differs from arms[0].grasp.contacts[0]"),
+            std::string::npos);
+  j = good;
+  j["arms"][0]["grasp"]["hand_joint_values"]["f1"] = 0.2;
+  EXPECT_NE(test::errorOf([&] { planFromJson(j.dump(), "p.json"); }).find("grasp.hand_joint_values.f1: differs"),
+            std::string::npos);
+  j = good;
+  j["pruned_path"][1][0] = 0.9;
+  EXPECT_NE(test::errorOf([&] { planFromJson(j.dump(), "p.json"); }).find("p.json: pruned_path: differs from arms[0].pruned_path"),
+            std::string::npos);
+  // The same rule in memory.
+  Plan p = samplePlan();
+  p.grasp.quality = 0.3;
+  EXPECT_NE(test::errorOf([&] { checkGraspCopies(p, "mem"); }).find("mem: grasp.quality: differs"), std::string::npos);
+
+  // A bimanual plan's combined grasp holds each arm's finger values and contacts.
+  Plan b = samplePlan();
+  PlanArm left = b.arms[0];
+  left.hand = left.grasp.hand = "left";
+  left.grasp.hand_joint_values = {{"g1", 0.4}};
+  left.grasp.contacts = {{Eigen::Vector3d(-0.1, 0.2, 0.3), Eigen::Vector3d(0, 0, 1), "g1"}};
+  b.arms.insert(b.arms.begin(), left);
+  b.grasp.hand = "both";
+  b.grasp.hand_joint_values = {{"g1", 0.4}, {"f1", 0.7}, {"f2", 1.1}};
+  b.grasp.contacts = {left.grasp.contacts[0], b.arms[1].grasp.contacts[0]};
+  EXPECT_NO_THROW(planFromJson(planToJson(b), "b.json"));
+  Plan moved = b;
+  moved.grasp.hand_joint_values["g1"] = 0.5;
+  EXPECT_NE(test::errorOf([&] { planFromJson(planToJson(moved), "b.json"); })
+                .find("b.json: grasp.hand_joint_values.g1: differs from arms[0].grasp.hand_joint_values.g1"),
+            std::string::npos);
+  Plan swapped = b;
+  std::swap(swapped.grasp.contacts[0], swapped.grasp.contacts[1]);
+  EXPECT_NE(test::errorOf([&] { planFromJson(planToJson(swapped), "b.json"); }).find("b.json: grasp.contacts: differs"),
+            std::string::npos);
+  // The readers' accessors: an arm's own grasp, else (an older bimanual plan) the union.
+  Plan older = b;
+  older.arms[0].grasp.contacts.clear();
+  older.arms[0].grasp.hand_joint_values.clear();
+  EXPECT_EQ(plannedContacts(older, 0).size(), 2u);
+  EXPECT_EQ(closedFingerValues(older, 0).size(), 3u);
+  EXPECT_EQ(plannedContacts(older, 1).size(), 1u);
+  EXPECT_EQ(allPlannedContacts(older).size(), 2u);
 }
 
 }  // namespace
