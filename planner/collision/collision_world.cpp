@@ -8,7 +8,6 @@
 #include <cmath>
 #include <map>
 
-#include "core/bisection.h"
 #include "core/error.h"
 
 namespace graspsim {
@@ -642,20 +641,6 @@ CollisionReport CollisionWorld::check(const Eigen::VectorXd& q_full, const Check
     }
   }
   return {};
-}
-
-bool CollisionWorld::isValid(const JointGroup& group, const Eigen::VectorXd& q_group) {
-  Eigen::VectorXd q = state_.q;
-  group.scatter(q_group, q);
-  return check(q).valid;
-}
-
-bool CollisionWorld::isEdgeValid(const JointGroup& group, const Eigen::VectorXd& q0, const Eigen::VectorXd& q1,
-                                 double resolution) {
-  const double span = (q1 - q0).cwiseAbs().maxCoeff();
-  const int n = std::max(1, static_cast<int>(std::ceil(span / resolution)));
-  return allValidInBisectionOrder(
-      n, [&](int k) { return isValid(group, k == n ? q1 : Eigen::VectorXd(q0 + (q1 - q0) * (static_cast<double>(k) / n))); });
 }
 
 CollisionWorld::SurfaceQuery CollisionWorld::closestObjectPoint(const Eigen::Vector3d& p_W) const {

@@ -115,13 +115,6 @@ class CollisionWorld {
   /// check() restricted to what a group's motion can change (see CheckSubset).
   CollisionReport check(const Eigen::VectorXd& q_full, const CheckSubset& subset);
   CheckSubset subsetForGroup(const JointGroup& group) const;
-  /// check() of the current configuration with the group's joints set to q_group.
-  bool isValid(const JointGroup& group, const Eigen::VectorXd& q_group);
-  /// Checks the straight segment q0 -> q1 (group coordinates) at points spaced at most
-  /// `resolution` apart in the max-norm (rad or m), in bisection order so that collisions are
-  /// found early; q0 itself is assumed valid and not checked. Leaves the configuration at the
-  /// last point checked.
-  bool isEdgeValid(const JointGroup& group, const Eigen::VectorXd& q0, const Eigen::VectorXd& q1, double resolution);
 
   /// Collision tests of one link at the current configuration.
   bool linkHitsEnvironment(int link);

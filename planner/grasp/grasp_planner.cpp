@@ -22,7 +22,7 @@ using nlohmann::json;
 /// The free hand at one GCP pose: moves the floating links there and tests them.
 class FreeHand {
  public:
-  FreeHand(CollisionWorld& world, const HandSpec& hand, const Eigen::VectorXd& q_full) : world_(world), q_full_(q_full) {
+  FreeHand(CollisionWorld& world, const HandSpec& hand, const Eigen::VectorXd& q_full) : world_(world) {
     const RobotModel& m = world.model();
     links_ = handSubtreeLinks(m, hand);
     for (int l : links_)
@@ -36,10 +36,9 @@ class FreeHand {
   }
   ~FreeHand() { world_.clearFloatingLinks(); }
 
-  /// Puts the GCP at X_WG; true if any hand link touches the object or an obstacle.
+  /// Puts the GCP at X_WG; true if any hand link touches the object or an obstacle. The world
+  /// stays at q_full (closeHand restores it), so the approach always tests the open hand.
   bool collidesAt(const Eigen::Isometry3d& X_WG) {
-    // closeHand leaves the world at the closed fingers: the approach tests the open hand.
-    if (world_.configuration() != q_full_) world_.setConfiguration(q_full_);
     world_.setFloatingLinks(links_, X_WG * X_GW0_);
     for (int l : geometric_)
       if (world_.linkHitsObject(l) || world_.linkHitsEnvironment(l)) return true;
@@ -48,7 +47,6 @@ class FreeHand {
 
  private:
   CollisionWorld& world_;
-  Eigen::VectorXd q_full_;
   std::vector<int> links_, geometric_;
   Eigen::Isometry3d X_GW0_;
 };

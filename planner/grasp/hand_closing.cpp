@@ -60,6 +60,7 @@ HandClosingResult closeHand(CollisionWorld& world, const HandSpec& hand, const E
     }
   }
 
+  const Eigen::VectorXd q_before = world.configuration();
   HandClosingResult out;
   out.q = q_full;
   std::vector<bool> palm_stops(m.links.size(), true);
@@ -128,6 +129,7 @@ HandClosingResult closeHand(CollisionWorld& world, const HandSpec& hand, const E
     if (points.empty()) points.push_back({p.link, p.p_object_W, p.n_object_W, p.distance});
     out.contacts.insert(out.contacts.end(), points.begin(), points.end());
   }
+  world.setConfiguration(q_before);
   return out;
 }
 

@@ -39,7 +39,8 @@ struct HandClosingResult {
 };
 
 /// Closes `hand` starting from q_full (the arm where it is, the fingers at their current
-/// values). Leaves the world at the closed configuration.
+/// values). Leaves the world's configuration as it found it (the closed one is in the result),
+/// so that callers that test the open hand afterwards need not know what closing did.
 HandClosingResult closeHand(CollisionWorld& world, const HandSpec& hand, const Eigen::VectorXd& q_full,
                             const HandClosingOptions& options = {});
 

@@ -35,10 +35,14 @@ Eigen::VectorXd sweptRadii(const RobotModel& model, const JointGroup& group) {
   return r;
 }
 
-MotionValidator::MotionValidator(CollisionWorld& world, const JointGroup& group, double resolution_m)
+MotionValidator::MotionValidator(CollisionWorld& world, const JointGroup& group, const Eigen::VectorXd& base,
+                                 double resolution_m)
     : world_(world), group_(group), resolution_(resolution_m), radii_(sweptRadii(world.model(), group)),
-      base_(world.configuration()), subset_(world.subsetForGroup(group)) {
+      base_(base), subset_(world.subsetForGroup(group)) {
   if (!(resolution_m > 0.0)) throw Error("edge resolution", "must be positive");
+  if (base.size() != world.model().nq())
+    throw Error("motion validator", "the base configuration has " + std::to_string(base.size()) + " values, the robot " +
+                                        std::to_string(world.model().nq()) + " joints");
   const RobotModel& m = world.model();
   corners_.resize(m.links.size());
   for (std::size_t l = 0; l < m.links.size(); ++l)

@@ -31,9 +31,11 @@ namespace graspsim {
 
 class MotionValidator {
  public:
-  /// `world` keeps the values of the joints outside the group (its current configuration, which
-  /// must be valid: configurations are then checked only for what the group's motion changes).
-  MotionValidator(CollisionWorld& world, const JointGroup& group, double resolution_m);
+  /// `base` is the full configuration whose joints outside the group stay where they are (the
+  /// rest of the robot, the hand in its preshape). It must be valid: configurations are then
+  /// checked only for what the group's motion changes. The world's current configuration plays
+  /// no part: every check sets the configuration it tests.
+  MotionValidator(CollisionWorld& world, const JointGroup& group, const Eigen::VectorXd& base, double resolution_m);
 
   bool isValid(const Eigen::VectorXd& q_group);
   /// Checks the segment q0 -> q1 (q0 is assumed valid) in bisection order.
@@ -50,7 +52,7 @@ class MotionValidator {
   double resolution() const { return resolution_; }
   const Eigen::VectorXd& radii() const { return radii_; }
 
-  /// The full configuration with the group's joints set to q_group (others from the world).
+  /// The full configuration with the group's joints set to q_group (others from the base).
   Eigen::VectorXd fullConfiguration(const Eigen::VectorXd& q_group) const;
 
  private:
@@ -62,7 +64,7 @@ class MotionValidator {
   std::vector<std::vector<int>> moved_links_;    // per group joint: the links with geometry it moves
   std::vector<std::vector<int>> below_;          // per group joint: the group joints below it
   std::vector<std::vector<Eigen::Vector3d>> corners_;  // per link: shape bounding-box corners (link frame)
-  Eigen::VectorXd base_;  // full configuration for the joints outside the group
+  Eigen::VectorXd base_;  // full configuration for the joints outside the group (the constructor's)
   CheckSubset subset_;    // what the group's motion can change
   std::vector<int> swept_links_;  // links any group joint moves
   mutable RobotState state_;  // scratch for the bounds' forward kinematics

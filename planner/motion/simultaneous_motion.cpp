@@ -59,9 +59,8 @@ SimultaneousCheck checkSimultaneousMotion(CollisionWorld& world, const Eigen::Ve
   const RobotModel& model = world.model();
   const SimultaneousTiming timing = simultaneousTiming(model, arms);
   // Validators only for their displacement bound (at the base configuration).
-  world.setConfiguration(q_base);
   std::vector<std::unique_ptr<MotionValidator>> bounds;
-  for (const auto& a : arms) bounds.push_back(std::make_unique<MotionValidator>(world, *a.group, resolution));
+  for (const auto& a : arms) bounds.push_back(std::make_unique<MotionValidator>(world, *a.group, q_base, resolution));
   // Every arm moves linearly between consecutive breakpoints (the union of all arrival times).
   std::vector<double> breaks;
   for (const auto& times : timing.times) breaks.insert(breaks.end(), times.begin(), times.end());

@@ -33,8 +33,7 @@ std::vector<std::string> planProblems(const std::shared_ptr<const Scene>& scene_
     // Waypoints and edges with the hand open as planned: the start with its preshape.
     Eigen::VectorXd q_open = scene.q_start;
     applyPreshape(*matched.hand, plannedPreshape(*matched.hand, arm), q_open);
-    world.setConfiguration(q_open);
-    MotionValidator validator(world, matched.group, resolution);
+    MotionValidator validator(world, matched.group, q_open, resolution);
     for (std::size_t i = 0; i < arm.pruned_path.size(); ++i) {
       const CollisionReport r = world.check(validator.fullConfiguration(arm.pruned_path[i]));
       if (!r.valid) problems.push_back(arm.hand + " arm: waypoint " + std::to_string(i) + ": " + r.describe());

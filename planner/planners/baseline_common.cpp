@@ -32,8 +32,8 @@ BaselineContext::BaselineContext(std::shared_ptr<const Scene> s, const BaselineO
   applyPreshape(hand, preshape, q0);
   const CollisionReport start = world.check(q0);
   if (!start.valid) throw Error(scene->source, "start configuration is invalid: " + start.describe());
-  validator = std::make_unique<MotionValidator>(world, group, o.edge_resolution_m);
-  solution_validator = std::make_unique<MotionValidator>(world, group, o.solution_resolution_m);
+  validator = std::make_unique<MotionValidator>(world, group, q0, o.edge_resolution_m);
+  solution_validator = std::make_unique<MotionValidator>(world, group, q0, o.solution_resolution_m);
   q_start = group.gather(q0);
   grasps = o.grasps;
   if (grasps && grasps->hand != hand.name)

@@ -92,8 +92,8 @@ class PairFinder {
       throw Error(scene->source, "start configuration with both hands in their preshapes is invalid: " + start.describe());
     // One arm moving, the other at the start: the side searches' own check of their paths.
     for (int k = 0; k < 2; ++k) {
-      coarse_[k] = std::make_unique<MotionValidator>(world_, sides[k]->group(), search_resolution);
-      fine_[k] = std::make_unique<MotionValidator>(world_, sides[k]->group(), solution_resolution);
+      coarse_[k] = std::make_unique<MotionValidator>(world_, sides[k]->group(), q_base_, search_resolution);
+      fine_[k] = std::make_unique<MotionValidator>(world_, sides[k]->group(), q_base_, solution_resolution);
     }
   }
 

@@ -44,8 +44,8 @@ struct GraspRrt::Impl {
     applyPreshape(hand_, preshape_, q0_);
     const CollisionReport start = world_.check(q0_);
     if (!start.valid) throw Error(scene_->source, "start configuration is invalid: " + start.describe());
-    validator_ = std::make_unique<MotionValidator>(world_, group_, o.edge_resolution_m);
-    solution_validator_ = std::make_unique<MotionValidator>(world_, group_, o.solution_resolution_m);
+    validator_ = std::make_unique<MotionValidator>(world_, group_, q0_, o.edge_resolution_m);
+    solution_validator_ = std::make_unique<MotionValidator>(world_, group_, q0_, o.solution_resolution_m);
     lower_ = group_.gather(scene_->robot->model.samplingLower(q0_));
     upper_ = group_.gather(scene_->robot->model.samplingUpper(q0_));
     addNode(group_.gather(q0_), -1, false);

@@ -10,17 +10,35 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
 #include <optional>
 #include <set>
 #include <string>
 
 #include "collision/collision_world.h"
 #include "control/cartesian.h"
+#include "core/bisection.h"
 #include "plan/plan.h"
 #include "robot/kinematics.h"
 #include "scene/scene.h"
 
 namespace graspsim::test {
+
+/// The straight joint-space segment g0 -> g1 of `group` (the other joints at q_base), checked at
+/// points spaced at most `step` apart in the max-norm (rad or m), in bisection order; g0 is
+/// assumed valid. A fixed joint-space spacing is all this hand-made path needs (the planners
+/// check edges in metres of robot motion, motion/motion_validator.h). Leaves the world at the
+/// last point checked.
+inline bool jointSpaceEdgeIsFree(CollisionWorld& world, const JointGroup& group, const Eigen::VectorXd& q_base,
+                                 const Eigen::VectorXd& g0, const Eigen::VectorXd& g1, double step) {
+  const int n = std::max(1, static_cast<int>(std::ceil((g1 - g0).cwiseAbs().maxCoeff() / step)));
+  return allValidInBisectionOrder(n, [&](int k) {
+    Eigen::VectorXd q = q_base;
+    group.scatter(k == n ? g1 : Eigen::VectorXd(g0 + (g1 - g0) * (static_cast<double>(k) / n)), q);
+    return world.check(q).valid;
+  });
+}
 
 struct GraspTarget {
   Eigen::Vector3d approach_W = -Eigen::Vector3d::UnitZ();  ///< the GCP's +z axis in world (unit)
@@ -125,8 +143,7 @@ inline std::optional<Plan> makeGraspPlan(const std::shared_ptr<const Scene>& sce
     const auto q = solveIk(model, scene->X_WR, group, hand.gcp_frame, stops[i], q_prev);
     if (!q) return fail(name + " unreachable");
     if (!world.check(*q).valid) return fail(name + " collides: " + world.check(*q).describe());
-    world.setConfiguration(q_prev);
-    if (!world.isEdgeValid(group, group.gather(q_prev), group.gather(*q), 0.01))
+    if (!jointSpaceEdgeIsFree(world, group, q_prev, group.gather(q_prev), group.gather(*q), 0.01))
       return fail("edge to " + name + " collides: " + world.check(world.configuration()).describe());
     path.push_back(group.gather(*q));
     q_prev = *q;
@@ -144,8 +161,7 @@ inline std::optional<Plan> makeGraspPlan(const std::shared_ptr<const Scene>& sce
     X.translation() += d * a;
     const auto q_next = solveIk(model, scene->X_WR, group, hand.gcp_frame, X, q_cur);
     if (!q_next || !world.check(*q_next).valid) break;
-    world.setConfiguration(q_cur);
-    if (!world.isEdgeValid(group, group.gather(q_cur), group.gather(*q_next), 0.002)) break;
+    if (!jointSpaceEdgeIsFree(world, group, q_cur, group.gather(q_cur), group.gather(*q_next), 0.002)) break;
     q_cur = *q_next;
     approach.push_back(group.gather(q_cur));
   }
@@ -153,8 +169,7 @@ inline std::optional<Plan> makeGraspPlan(const std::shared_ptr<const Scene>& sce
   const Eigen::VectorXd q_grasp = q_cur;
   const Eigen::VectorXd g2 = group.gather(q_grasp);
   // Prune the approach to one straight edge if that edge is free too.
-  world.setConfiguration(*q_pre);
-  if (world.isEdgeValid(group, g1, g2, 0.002))
+  if (jointSpaceEdgeIsFree(world, group, *q_pre, g1, g2, 0.002))
     path.push_back(g2);
   else
     path.insert(path.end(), approach.begin(), approach.end());

@@ -90,7 +90,7 @@ TEST(Ik, ReachesRandomReachableTargets) {
   const auto scene = compareFree();
   const HandSpec& hand = scene->robot->requireHand("right", "t");
   CollisionWorld world(scene);
-  MotionValidator v(world, scene->groupForHand("right"), 0.01);
+  MotionValidator v(world, scene->groupForHand("right"), scene->q_start, 0.01);
   std::mt19937_64 rng(11);
   const IkOptions o;
   int solved = 0;
@@ -115,7 +115,7 @@ TEST(Ik, ReportsFailureOnUnreachableTargetsWithinItsBudget) {
   const auto scene = compareFree();
   const HandSpec& hand = scene->robot->requireHand("right", "t");
   CollisionWorld world(scene);
-  MotionValidator v(world, scene->groupForHand("right"), 0.01);
+  MotionValidator v(world, scene->groupForHand("right"), scene->q_start, 0.01);
   std::mt19937_64 rng(3);
   IkOptions o;
   o.max_attempts = 5;
@@ -133,7 +133,7 @@ TEST(RrtConnect, SolvesAFreeProblemWithValidEdges) {
   const auto scene = compareFree();
   CollisionWorld world(scene);
   const JointGroup& g = scene->groupForHand("right");
-  MotionValidator v(world, g, 0.01);
+  MotionValidator v(world, g, scene->q_start, 0.01);
   std::mt19937_64 rng(5);
   const Eigen::VectorXd start = g.gather(scene->q_start);
   const Eigen::VectorXd goal = randomValid(v, rng);
@@ -145,7 +145,7 @@ TEST(RrtConnect, SolvesAFreeProblemWithValidEdges) {
   ASSERT_GE(r.path.size(), 2u);
   EXPECT_EQ(r.path.front(), start);
   EXPECT_EQ(r.path.back(), goal);
-  MotionValidator fine(world, g, 0.002);
+  MotionValidator fine(world, g, scene->q_start, 0.002);
   for (std::size_t i = 1; i < r.path.size(); ++i) EXPECT_TRUE(fine.isEdgeValid(r.path[i - 1], r.path[i])) << i;
 }
 
@@ -155,7 +155,7 @@ TEST(RrtConnect, WithoutAGoalTreeItGrowsButNeverSolvesWithinItsBudget) {
   const auto scene = compareFree();
   CollisionWorld world(scene);
   const JointGroup& g = scene->groupForHand("right");
-  MotionValidator v(world, g, 0.01);
+  MotionValidator v(world, g, scene->q_start, 0.01);
   std::mt19937_64 rng(6);
   BiRrt rrt(v, g.gather(scene->q_start), {});
   for (int k = 0; k < 50; ++k) rrt.iterate(rng);  // no goal root: only the start tree grows

@@ -200,8 +200,7 @@ void expectValidBimanualPlan(const std::shared_ptr<const Scene>& s, const Plan& 
   }
   // Each arm alone (the other at the start) at 2 mm, as validate does.
   for (const ArmMotion& a : arms) {
-    world.setConfiguration(q_open);
-    MotionValidator fine(world, *a.group, 0.002);
+    MotionValidator fine(world, *a.group, q_open, 0.002);
     for (std::size_t i = 0; i < a.path.size(); ++i) {
       EXPECT_TRUE(fine.isValid(a.path[i])) << a.group->name << " waypoint " << i;
       if (i > 0) {

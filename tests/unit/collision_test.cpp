@@ -10,6 +10,7 @@
 
 #include "collision/collision_world.h"
 #include "geometry/shape.h"
+#include "motion/motion_validator.h"
 #include "scene/scene.h"
 #include "test_util.h"
 
@@ -186,24 +187,27 @@ TEST(CollisionWorld, SelfCollisionHonoursAllowedPairs) {
 }
 
 TEST(CollisionWorld, EdgesAreCheckedAtTheirResolution) {
+  // Edges are the motion validator's: the world itself checks configurations only.
   auto scene = loadBarScene(false);
   CollisionWorld world(scene);
   const JointGroup& yaw = scene->robot->requireGroup("yaw", "t");
+  MotionValidator fine(world, yaw, scene->q_start, 0.01);
   Eigen::VectorXd a(1), b(1);
   // From +x to +y sweeps through free space; from +x through -y hits the ball.
   a << 0.0;
   b << M_PI / 2;
-  EXPECT_TRUE(world.isEdgeValid(yaw, a, b, 0.01));
+  EXPECT_TRUE(fine.isEdgeValid(a, b));
   b << -M_PI / 2 - 0.3;
   const long before = world.checkCount();
-  EXPECT_FALSE(world.isEdgeValid(yaw, a, b, 0.01));
+  EXPECT_FALSE(fine.isEdgeValid(a, b));
   EXPECT_GT(world.checkCount(), before);
-  // A coarse resolution can step over the thin obstacle: the answer depends on the
-  // resolution, as it should, and the checked count follows ceil(span / resolution).
+  // A coarse resolution checks fewer points: the checked count follows the validator's bound.
   b << M_PI / 2;
+  MotionValidator coarse(world, yaw, scene->q_start, 0.1);
   const long c0 = world.checkCount();
-  world.isEdgeValid(yaw, a, b, 0.1);
-  EXPECT_EQ(world.checkCount() - c0, static_cast<long>(std::ceil((M_PI / 2) / 0.1)));
+  coarse.isEdgeValid(a, b);
+  EXPECT_EQ(world.checkCount() - c0, coarse.edgeChecks(a, b));
+  EXPECT_LT(coarse.edgeChecks(a, b), fine.edgeChecks(a, b));
 }
 
 TEST(CollisionWorld, ObjectProximityGivesSurfacePointAndOutwardNormal) {

@@ -63,7 +63,7 @@ TEST(MotionValidator, SweptRadiusBoundsEveryLinkMotion) {
   const auto scene = loadScene(sourcePath("scenes/reference_can.yaml"));
   CollisionWorld world(scene);
   const JointGroup& g = scene->groupForHand("left");
-  MotionValidator v(world, g, 0.005);
+  MotionValidator v(world, g, scene->q_start, 0.005);
   const RobotModel& m = scene->robot->model;
   std::mt19937_64 rng(2);
   for (int trial = 0; trial < 200; ++trial) {
@@ -99,7 +99,7 @@ TEST(MotionValidator, LongEdgesKeepEveryStepWithinTheResolution) {
   CollisionWorld world(scene);
   const JointGroup& g = scene->groupForHand("right");
   const double resolution = 0.002;
-  MotionValidator v(world, g, resolution);
+  MotionValidator v(world, g, scene->q_start, resolution);
   const RobotModel& m = scene->robot->model;
   std::vector<std::pair<int, Eigen::Vector3d>> points;  // link, corner in the link frame
   for (std::size_t l = 0; l < m.links.size(); ++l)
@@ -143,7 +143,7 @@ TEST(Approach, JacobianStepsReachAFreeSpaceTarget) {
   CollisionWorld world(scene);
   const HandSpec& hand = scene->robot->requireHand("left", "t");
   const JointGroup& g = scene->groupForHand("left");
-  MotionValidator v(world, g, 0.005);
+  MotionValidator v(world, g, scene->q_start, 0.005);
   RobotState s;
   s.q = scene->q_start;
   updateKinematics(scene->robot->model, scene->X_WR, s);
@@ -176,7 +176,7 @@ TEST(Approach, ClampingAtAJointLimitStillReachesTheTarget) {
   Eigen::VectorXd q0 = scene->q_start;
   q0[k] = m.upperLimits()[k];
   ASSERT_TRUE(world.check(q0).valid);
-  MotionValidator v(world, g, 0.005);
+  MotionValidator v(world, g, q0, 0.005);
   // Target: the GCP pose with that joint 0.15 rad beyond its limit.
   RobotState s;
   s.q = q0;
@@ -203,6 +203,8 @@ TEST(HandClosing, WrapsACylinderWithContactsFacingTheFingers) {
   const HandSpec& hand = scene->robot->requireHand("left", "t");
   const HandClosingResult r = closeHand(world, hand, scene->q_start);
   EXPECT_GE(r.contacts.size(), 5u);
+  EXPECT_EQ(world.configuration(), scene->q_start) << "closing leaves the world as it found it";
+  EXPECT_NE(r.q, scene->q_start);
   const Eigen::Vector3d axis = scene->object.X_WO.linear().col(2), centre = scene->object.X_WO.translation();
   for (const auto& c : r.contacts) {
     // On the surface (radius 25 mm, tessellation sag < 0.06 mm), normal radial and outward, and

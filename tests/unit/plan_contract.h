@@ -23,8 +23,7 @@ inline void expectSingleArmPlanContract(const std::shared_ptr<const Scene>& scen
   EXPECT_LT((arm.pruned_path.front() - g.gather(scene->q_start)).norm(), 1e-12);
   EXPECT_LT((arm.pruned_path.back() - arm.path.back()).norm(), 1e-12) << "ends at the grasp";
   CollisionWorld world(scene);
-  world.setConfiguration(scene->q_start);
-  MotionValidator fine(world, g, 0.002);
+  MotionValidator fine(world, g, scene->q_start, 0.002);
   for (std::size_t i = 0; i < arm.pruned_path.size(); ++i) {
     EXPECT_TRUE(fine.isValid(arm.pruned_path[i])) << "waypoint " << i;
     if (i > 0) {

@@ -115,8 +115,7 @@ int main(int argc, char** argv) {
     graspsim::CollisionWorld world(scene);
     Eigen::VectorXd q0 = scene->q_start;
     graspsim::applyPreshape(hand, 0, q0);
-    world.setConfiguration(q0);
-    graspsim::MotionValidator validator(world, group, 0.01);
+    graspsim::MotionValidator validator(world, group, q0, 0.01);
     const Eigen::VectorXd start = group.gather(q0);
 
     // Goals: collision-free IK solutions of planned grasps.
