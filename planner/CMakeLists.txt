@@ -3,6 +3,7 @@ add_library(graspsim_planner SHARED
   core/yaml_reader.cpp
   core/text_file.cpp
   core/arguments.cpp
+  core/termination.cpp
   geometry/mesh.cpp
   geometry/shape.cpp
   robot/robot_model.cpp

@@ -1,6 +1,6 @@
 #pragma once
-// Checks of numeric arguments shared by the command line and the Python bindings: a bad value
-// throws graspsim::Error naming the option (as the command line spells it, e.g. "--timeout").
+// Checks of numeric values: a bad value throws graspsim::Error naming the option or field given
+// (an options struct's field, "termination.timeout_s"; a front end's own argument, "--hold").
 
 #include <string>
 

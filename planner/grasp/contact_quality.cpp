@@ -29,21 +29,21 @@ std::string contactQualityJson(const std::vector<Contact>& contacts, const Conta
   // 1. Options.
   FrictionPyramid pyramid;
   pyramid.mu = args.mu;
-  if (!std::isfinite(pyramid.mu)) throw Error("--mu", "not finite");
-  if (pyramid.mu < 0.0) throw Error("--mu", "must be >= 0, got '" + messageNumber(args.mu) + "'");
+  if (!std::isfinite(pyramid.mu)) throw Error("mu", "not finite");
+  if (pyramid.mu < 0.0) throw Error("mu", "must be >= 0, got '" + messageNumber(args.mu) + "'");
   // Beyond 100 (a half-angle of 89.4 deg) the pyramid's rim dwarfs its normal and the hull
   // loses its precision; no surface pair has such friction.
-  if (pyramid.mu > 100.0) throw Error("--mu", "must be at most 100, got '" + messageNumber(args.mu) + "'");
+  if (pyramid.mu > 100.0) throw Error("mu", "must be at most 100, got '" + messageNumber(args.mu) + "'");
   pyramid.sides = args.sides;
-  if (pyramid.sides < 3 || pyramid.sides > 1024) throw Error("--sides", "must be in [3, 1024], got '" + std::to_string(args.sides) + "'");
+  if (pyramid.sides < 3 || pyramid.sides > 1024) throw Error("sides", "must be in [3, 1024], got '" + std::to_string(args.sides) + "'");
   const long sides = pyramid.mu == 0.0 ? 1 : pyramid.sides;
   if (static_cast<long>(contacts.size()) * sides > kMaxQualityWrenches)
     throw Error(where, std::to_string(contacts.size()) + " contacts x " + std::to_string(sides) + " pyramid sides = " +
                            std::to_string(contacts.size() * sides) + " wrenches; at most " + std::to_string(kMaxQualityWrenches));
   if (!args.object.empty() && static_cast<long>(kDefaultOwsSamples) * sides > kMaxOwsWrenches)
-    throw Error("--sides", "with --object at most " + std::to_string(kMaxOwsWrenches / kDefaultOwsSamples) + " (the object wrench space has " +
+    throw Error("sides", "with `object` at most " + std::to_string(kMaxOwsWrenches / kDefaultOwsSamples) + " (the object wrench space has " +
                                std::to_string(kDefaultOwsSamples) + " contacts x sides wrenches; at most " + std::to_string(kMaxOwsWrenches) + ")");
-  if (args.com && !args.com->allFinite()) throw Error("--com", "not finite");
+  if (args.com && !args.com->allFinite()) throw Error("com", "not finite");
   TriangleMesh mesh;
   if (!args.object.empty()) mesh = loadMesh(args.object);  // throws an Error naming the file
 
@@ -62,7 +62,7 @@ std::string contactQualityJson(const std::vector<Contact>& contacts, const Conta
     frame.length = *args.length;
     // Torques are divided by it: a micrometre turns millimetre lever arms into 1e3 and beyond.
     if (!(frame.length >= 1e-6 && frame.length <= 1e6))
-      throw Error("--length", "must lie in [1e-6, 1e6] m, got '" + messageNumber(*args.length) + "'");
+      throw Error("length", "must lie in [1e-6, 1e6] m, got '" + messageNumber(*args.length) + "'");
   } else {
     double r = 0.0;
     if (!mesh.empty()) {

@@ -2,8 +2,9 @@
 // The quality of a given contact set, as `graspsim quality` and the Python bindings' quality()
 // report it: the grasp wrench space (force closure, ε, hull volume) and, with an object mesh,
 // the object wrench space's ε′ and ϱ = ε / ε′. The defaults (centre of mass, λ) and the cost
-// limits live here, in one place for both front ends. Errors name the arguments as the command
-// line spells them ("--mu") and `where` (the contacts file) for the contacts.
+// limits live here, in one place for both front ends. Errors name the options' fields ("mu";
+// the front ends say "--mu", tools/graspsim/option_names.h) and `where` (the contacts file) for
+// the contacts.
 
 #include <Eigen/Core>
 #include <optional>

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "collision/collision_world.h"
+#include "core/arguments.h"
 #include "core/error.h"
 #include "core/text_file.h"
 #include "core/math.h"
@@ -64,11 +65,18 @@ std::vector<int> handSubtreeLinks(const RobotModel& model, const HandSpec& hand)
   return out;
 }
 
+void GraspPlannerOptions::validate() const {
+  if (count < 1) throw Error("count", "must be at least 1");
+  if (max_trials < 0) throw Error("max_trials", "must be >= 0 (0: 200 per grasp wanted)");
+  requireSeconds("timeout_s", timeout_s, kMaxPlanningSeconds);
+  if (!(evaluation.min_quality >= 0.0)) throw Error("evaluation.min_quality", "must be >= 0");
+}
+
 GraspSet planGrasps(std::shared_ptr<const Scene> scene, const GraspPlannerOptions& o, std::uint64_t seed) {
   const auto t0 = Clock::now();
-  if (o.count < 1) throw Error("--count", "must be at least 1");
-  const HandSpec& hand = scene->robot->requireHand(o.hand.empty() ? scene->task.hands.front() : o.hand, "--hand");
-  const int preshape = requirePreshape(hand, o.preshape, "--preshape");
+  o.validate();
+  const HandSpec& hand = scene->robot->requireHand(o.hand.empty() ? scene->task.hands.front() : o.hand, "hand");
+  const int preshape = requirePreshape(hand, o.preshape, "preshape");
   const RobotModel& m = scene->robot->model;
   CollisionWorld world(scene);
   const GraspEvaluator evaluator(*scene, o.evaluation, sharedOwsCache());

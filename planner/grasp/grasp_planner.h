@@ -34,6 +34,11 @@ struct GraspPlannerOptions {
   double overshoot = 0.05;       ///< m: how far past the surface point the GCP may go before giving up
   HandClosingOptions closing;
   GraspEvaluationOptions evaluation;
+
+  /// Throws Error naming the field: count below 1, negative max_trials, timeout_s not a finite
+  /// number of seconds in [0, kMaxPlanningSeconds], a negative evaluation.min_quality. The hand
+  /// and preshape are checked against the scene.
+  void validate() const;
 };
 
 struct PlannedGrasp {

@@ -87,6 +87,13 @@ bool ReachabilityMap::isReachable(const Eigen::Isometry3d& X_RF) const {
   return b >= 0 && bits_[static_cast<std::size_t>(b)] != 0;
 }
 
+void ReachabilityOptions::validate() const {
+  if (samples < 1) throw Error("samples", "must be at least 1");
+  if (!(voxel_size > 0.0)) throw Error("voxel_size", "must be positive");
+  if (direction_subdivisions < 0 || direction_subdivisions > 3) throw Error("direction_subdivisions", "must lie in 0..3");
+  if (roll_bins < 1 || roll_bins > 64) throw Error("roll_bins", "must lie in 1..64");
+}
+
 long ReachabilityMap::filledBins() const {
   long n = 0;
   for (auto b : bits_) n += b != 0;
@@ -97,11 +104,7 @@ ReachabilityMap ReachabilityMap::build(const Robot& robot, const JointGroup& gro
                                        const Eigen::Vector3d& approach_F, const Eigen::VectorXd& q_full,
                                        const ReachabilityOptions& o, std::uint64_t seed) {
   const auto t0 = std::chrono::steady_clock::now();
-  if (o.samples < 1) throw Error("--samples", "must be at least 1");
-  if (!(o.voxel_size > 0.0)) throw Error("--voxel", "must be positive");
-  if (o.direction_subdivisions < 0 || o.direction_subdivisions > 3)
-    throw Error("--direction-subdivisions", "must lie in 0..3");
-  if (o.roll_bins < 1 || o.roll_bins > 64) throw Error("--roll-bins", "must lie in 1..64");
+  o.validate();
   const RobotModel& m = robot.model;
   ReachabilityMap map;
   map.group_ = group.name;

@@ -26,6 +26,10 @@ struct ReachabilityOptions {
   double voxel_size = 0.1;         ///< m
   int direction_subdivisions = 0;  ///< approach axis bins: 20 * 4^s geodesic faces
   int roll_bins = 1;               ///< bins of the roll about the approach axis
+
+  /// Throws Error naming the field: samples below 1, voxel_size not positive,
+  /// direction_subdivisions outside 0..3, roll_bins outside 1..64.
+  void validate() const;
 };
 
 class ReachabilityMap {

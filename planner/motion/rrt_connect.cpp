@@ -98,16 +98,11 @@ int BiRrt::solutionGoalRoot() const {
 
 RrtConnectResult planRrtConnect(MotionValidator& validator, const Eigen::VectorXd& start, const Eigen::VectorXd& goal,
                                 std::mt19937_64& rng, const RrtConnectOptions& options) {
-  using Clock = std::chrono::steady_clock;
-  const auto t0 = Clock::now();
+  const TerminationClock clock(options.termination);
   BiRrt rrt(validator, start, options);
   const int root = rrt.addGoalRoot(goal);
   rrt.connectStartTreeTo(root);
-  while (!rrt.solved()) {
-    if (options.max_iterations > 0 && rrt.iterations() >= options.max_iterations) break;
-    if (options.timeout_s > 0.0 && std::chrono::duration<double>(Clock::now() - t0).count() >= options.timeout_s) break;
-    rrt.iterate(rng);
-  }
+  while (!rrt.solved() && !clock.exhausted(rrt.iterations())) rrt.iterate(rng);
   return {rrt.solved(), rrt.solution(), rrt.iterations(), rrt.nodes()};
 }
 

@@ -13,6 +13,7 @@
 #include <random>
 #include <vector>
 
+#include "core/termination.h"
 #include "motion/motion_validator.h"
 #include "motion/tree.h"
 
@@ -21,8 +22,7 @@ namespace graspsim {
 struct RrtConnectOptions {
   double extend_step = 0.1;  ///< rad: spacing of intermediate tree nodes (Grasp-RRT's)
   double max_extend = 1.0;   ///< rad: longest extension toward one sample (Grasp-RRT's)
-  long max_iterations = 0;   ///< 0: unlimited
-  double timeout_s = 10.0;   ///< wall clock; <= 0: none
+  Termination termination;   ///< planRrtConnect's (BiRrt is stepped by its caller)
 };
 
 class BiRrt {

@@ -7,27 +7,38 @@
 
 namespace graspsim {
 
+void BaselineOptions::validate() const {
+  termination.validate();
+  if (!(edge_resolution_m > 0.0)) throw Error("edge_resolution_m", "must be positive");
+  if (!(solution_resolution_m > 0.0)) throw Error("solution_resolution_m", "must be positive");
+  if (!(ik_probability > 0.0 && ik_probability <= 1.0)) throw Error("ik_probability", "must lie in (0, 1]");
+  if (grasp_planner.count < 1) throw Error("grasp_planner.count", "must be at least 1");
+}
+
+namespace {
+/// The options, checked before anything is built from them.
+const BaselineOptions& validated(const BaselineOptions& o) {
+  o.validate();
+  return o;
+}
+}  // namespace
+
 BaselineContext::BaselineContext(std::shared_ptr<const Scene> s, const BaselineOptions& options, std::uint64_t seed_)
     : scene(std::move(s)),
-      o(options),
-      hand(scene->robot->requireHand(o.hand.empty() ? scene->task.hands.front() : o.hand, "--hand")),
-      group(o.group.empty() ? scene->groupForHand(hand.name) : scene->robot->requireGroup(o.group, "--group")),
-      preshape(requirePreshape(hand, o.preshape, "--preshape")),
+      o(validated(options)),
+      hand(scene->robot->requireHand(o.hand.empty() ? scene->task.hands.front() : o.hand, "hand")),
+      group(o.group.empty() ? scene->groupForHand(hand.name) : scene->robot->requireGroup(o.group, "group")),
+      preshape(requirePreshape(hand, o.preshape, "preshape")),
       world(scene),
       seed(seed_),
       rng(seed_),
       evaluator(*scene, o.evaluation, sharedOwsCache()),
-      t0(Clock::now()) {
-  if (!(o.edge_resolution_m > 0.0)) throw Error("--edge-resolution", "must be positive");
-  if (!(o.solution_resolution_m > 0.0)) throw Error("solution resolution", "must be positive");
-  if (!(o.timeout_s > 0.0) && o.max_iterations <= 0)
-    throw Error("--timeout", "give a time-out or an iteration budget: an unbounded search may never end");
-  if (!(o.ik_probability > 0.0 && o.ik_probability <= 1.0)) throw Error("--ik-probability", "must lie in (0, 1]");
+      clock(o.termination) {
   if (o.reachability && o.reachability->group() != group.name)
-    throw Error("--reachability",
+    throw Error("reachability",
                 "the map is for group '" + o.reachability->group() + "', the query plans '" + group.name + "'");
   if (o.reachability && o.reachability->frame() != scene->robot->model.frames[hand.gcp_frame].name)
-    throw Error("--reachability", "the map is for frame '" + o.reachability->frame() + "', not the hand's GCP");
+    throw Error("reachability", "the map is for frame '" + o.reachability->frame() + "', not the hand's GCP");
   Eigen::VectorXd q0 = scene->q_start;
   applyPreshape(hand, preshape, q0);
   const CollisionReport start = world.check(q0);
@@ -37,7 +48,7 @@ BaselineContext::BaselineContext(std::shared_ptr<const Scene> s, const BaselineO
   q_start = group.gather(q0);
   grasps = o.grasps;
   if (grasps && grasps->hand != hand.name)
-    throw Error("--grasps", "the grasp set is for hand '" + grasps->hand + "', the query uses '" + hand.name + "'");
+    throw Error("grasps", "the grasp set is for hand '" + grasps->hand + "', the query uses '" + hand.name + "'");
 }
 
 void BaselineContext::obtainGrasps() {
@@ -48,7 +59,10 @@ void BaselineContext::obtainGrasps() {
   gp.preshape = hand.preshapes[preshape].name;
   gp.closing = o.closing;
   gp.evaluation = o.evaluation;
-  if (o.timeout_s > 0.0) gp.timeout_s = gp.timeout_s > 0.0 ? std::min(gp.timeout_s, remaining()) : remaining();
+  if (o.termination.timeout_s > 0.0) {
+    const double left = std::max(clock.remainingSeconds(), 1e-9);  // a time-out stays a time-out
+    gp.timeout_s = gp.timeout_s > 0.0 ? std::min(gp.timeout_s, left) : left;
+  }
   grasps = std::make_shared<GraspSet>(planGrasps(scene, gp, rng()));
   grasp_planning_s += seconds(t, Clock::now());
 }
@@ -84,11 +98,6 @@ GraspGoal BaselineContext::goalFor(int i, const Eigen::VectorXd& q_seed, const I
   return goal;
 }
 
-double BaselineContext::remaining() const {
-  if (!(o.timeout_s > 0.0)) return INFINITY;
-  return o.timeout_s - seconds(t0, Clock::now());
-}
-
 std::optional<std::vector<Eigen::VectorXd>> BaselineContext::verifiedPath(const std::vector<Eigen::VectorXd>& path) {
   std::mt19937_64 prune_rng(rng());
   auto pruned = prunePathVerified(path, edgeValidator(*validator), edgeValidator(*solution_validator), prune_rng,
@@ -104,8 +113,8 @@ Plan BaselineContext::buildPlan(const std::string& planner, const GraspGoal* goa
   plan.scene = scene->source;
   plan.planner = planner;
   plan.seed = seed;
-  plan.options = {{"timeout_s", o.timeout_s},
-                  {"max_iterations", static_cast<double>(o.max_iterations)},
+  plan.options = {{"timeout_s", o.termination.timeout_s},
+                  {"max_iterations", static_cast<double>(o.termination.max_iterations)},
                   {"edge_resolution_m", o.edge_resolution_m},
                   {"solution_resolution_m", o.solution_resolution_m},
                   {"extend_step", o.rrt.extend_step},
@@ -143,7 +152,7 @@ Plan BaselineContext::buildPlan(const std::string& planner, const GraspGoal* goa
   }
   plan.grasp = arm.grasp;
   plan.arms.push_back(arm);
-  stats.total_time_s = seconds(t0, Clock::now());
+  stats.total_time_s = clock.elapsedSeconds();
   stats.rrt_time_s = motion_s;
   stats.collision_checks = world.checkCount();
   stats.extra["grasp_planning_time_s"] = grasp_planning_s;

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "collision/collision_world.h"
+#include "core/termination.h"
 #include "grasp/grasp_evaluation.h"
 #include "grasp/grasp_planner.h"
 #include "grasp/hand_closing.h"
@@ -30,8 +31,9 @@ struct BaselineOptions {
   std::string hand;                 ///< "" = the scene task's (first) hand
   std::string group;                ///< "" = the scene's group for that hand
   std::string preshape;             ///< "" = the hand's default preshape
-  double timeout_s = 10.0;          ///< wall clock for the whole query, grasp planning included; <= 0: none
-  long max_iterations = 0;          ///< RRT iterations; 0: unlimited
+  /// The time-out covers the whole query, grasp planning included; the iteration budget counts
+  /// RRT iterations.
+  Termination termination;
   double edge_resolution_m = 0.01;  ///< as Grasp-RRT
   /// As Grasp-RRT: the returned path is checked at this resolution (graspsim validate's), and a
   /// path that fails it is not returned; the search goes on.
@@ -41,11 +43,16 @@ struct BaselineOptions {
   std::shared_ptr<const GraspSet> grasps;               ///< offline grasp set: skips grasp planning
   std::shared_ptr<const ReachabilityMap> reachability;  ///< filter before IK (none: every grasp is tried)
   IkOptions ik;
-  RrtConnectOptions rrt;        ///< extension steps (its budget fields are set from the above)
+  RrtConnectOptions rrt;        ///< extension steps (its termination is what is left of the above)
   double ik_probability = 0.1;  ///< IK-RRT: chance per iteration of sampling the goal region
   HandClosingOptions closing;
   GraspEvaluationOptions evaluation;
   PruningOptions pruning;
+
+  /// Throws Error naming the field: the termination, edge_resolution_m or solution_resolution_m
+  /// not positive, ik_probability outside (0, 1], grasp_planner.count below 1. The grasp set and
+  /// the reachability map are checked against the scene when the query starts.
+  void validate() const;
 };
 
 /// A goal derived from a planned grasp.
@@ -68,9 +75,6 @@ class BaselineContext {
   /// IK for grasp i from q_seed, then closes and scores the hand on the robot; nullopt-like
   /// result (grasp -1) when IK fails or the grasp is not accepted there.
   GraspGoal goalFor(int grasp, const Eigen::VectorXd& q_seed, const IkOptions& ik);
-  /// Seconds left of the query's time-out (infinity without one).
-  double remaining() const;
-  bool outOfTime() const { return remaining() <= 0.0; }
   static double seconds(Clock::time_point a, Clock::time_point b) {
     return std::chrono::duration<double>(b - a).count();
   }
@@ -97,7 +101,9 @@ class BaselineContext {
   std::unique_ptr<MotionValidator> solution_validator;  ///< solution resolution
   Eigen::VectorXd q_start;  ///< group values
   std::shared_ptr<const GraspSet> grasps;
-  Clock::time_point t0;
+  /// The query's termination, started when the context is built (after the evaluator, as the
+  /// query's time always began).
+  TerminationClock clock;
   PlanStats stats;
   double grasp_planning_s = 0, ik_s = 0, motion_s = 0;
   long ik_calls = 0, ik_solved = 0, goals_rejected = 0;

@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "collision/collision_world.h"
+#include "core/arguments.h"
 #include "core/error.h"
 #include "motion/motion_validator.h"
 #include "motion/path_pruning.h"
@@ -224,7 +225,15 @@ void sumStats(PlanStats& total, const PlanStats& s) {
 
 bool isBimanualTask(const Scene& scene) { return scene.task.hands.size() == 2; }
 
+void BimanualGraspRrtOptions::validate() const {
+  termination.validate();
+  if (evaluation.min_contacts_per_hand < 0)
+    throw Error("evaluation.min_contacts_per_hand", "must be >= 0 (0: the number of fingers)");
+  requireInRange("pair_resolution_m", pair_resolution_m, 1e-4, 1.0);
+}
+
 Plan planBimanualGraspRrt(std::shared_ptr<const Scene> scene, const BimanualGraspRrtOptions& o, std::uint64_t seed) {
+  o.validate();
   // Which hands and groups.
   std::array<std::string, 2> hands = o.hands;
   for (int k = 0; k < 2; ++k) {
@@ -233,15 +242,12 @@ Plan planBimanualGraspRrt(std::shared_ptr<const Scene> scene, const BimanualGras
     hands[k] = scene->task.hands[static_cast<std::size_t>(k)];
   }
   if (hands[0] == hands[1])
-    throw Error("--hand", "the bimanual planner needs two different hands, got '" + hands[0] + "' twice");
-  if (o.max_iterations < 0) throw Error("--iterations", "must be >= 0 (0: unlimited)");
-  if (!(o.timeout_s > 0.0) && o.max_iterations == 0)
-    throw Error("--timeout", "give a time-out or an iteration budget: an unbounded search may never end");
+    throw Error("hands", "the bimanual planner needs two different hands, got '" + hands[0] + "' twice");
 
   BiGraspEvaluationOptions evaluation = o.evaluation;
   if (evaluation.min_contacts_per_hand <= 0) {
-    const std::size_t a = scene->robot->requireHand(hands[0], "--hand").fingers.size();
-    const std::size_t b = scene->robot->requireHand(hands[1], "--hand").fingers.size();
+    const std::size_t a = scene->robot->requireHand(hands[0], "hands").fingers.size();
+    const std::size_t b = scene->robot->requireHand(hands[1], "hands").fingers.size();
     evaluation.min_contacts_per_hand = static_cast<int>(std::min(a, b));
   }
 
@@ -252,9 +258,6 @@ Plan planBimanualGraspRrt(std::shared_ptr<const Scene> scene, const BimanualGras
     GraspRrtOptions so = o.side;
     so.hand = hands[k];
     so.group = o.groups[k];
-    so.timeout_s = 0.0;
-    so.max_iterations = 0;
-    so.anytime_s = 0.0;
     so.record_search = false;
     so.evaluation.min_contacts = evaluation.min_contacts_per_hand;
     so.evaluation.cone_sides = evaluation.cone_sides;
@@ -268,20 +271,18 @@ Plan planBimanualGraspRrt(std::shared_ptr<const Scene> scene, const BimanualGras
   for (int a : sides[0]->group().q_indices)
     for (int b : sides[1]->group().q_indices)
       if (a == b)
-        throw Error("--group", "groups " + sides[0]->group().name + " and " + sides[1]->group().name +
+        throw Error("groups", "groups " + sides[0]->group().name + " and " + sides[1]->group().name +
                                    " share joints: the bimanual planner needs independent arms");
   PairFinder finder(scene, {sides[0].get(), sides[1].get()}, evaluation, o.pair_resolution_m,
                     o.side.edge_resolution_m, o.side.solution_resolution_m, o.side.pruning);
 
-  const auto t0 = Clock::now();
-  std::optional<Clock::time_point> deadline;
-  if (o.timeout_s > 0.0) deadline = t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(o.timeout_s));
-  auto exhausted = [&](const GraspRrt& s) { return o.max_iterations > 0 && s.iterations() >= o.max_iterations; };
+  const TerminationClock clock(o.termination);
+  auto exhausted = [&](const GraspRrt& s) { return clock.iterationsDone(s.iterations()); };
   std::optional<std::array<std::size_t, 2>> pair;
 
   if (o.deterministic) {
     // Alg. 4 with the two searches interleaved, one iteration each in turn.
-    while (!pair && !(exhausted(*sides[0]) && exhausted(*sides[1])) && !(deadline && Clock::now() >= *deadline)) {
+    while (!pair && !(exhausted(*sides[0]) && exhausted(*sides[1])) && !clock.timeUp() && !clock.stopRequested()) {
       for (int k = 0; k < 2 && !pair; ++k) {
         GraspRrt& s = *sides[static_cast<std::size_t>(k)];
         if (!exhausted(s) && s.step()) pair = finder.add(k, s.acceptedTrajectory());
@@ -296,7 +297,7 @@ Plan planBimanualGraspRrt(std::shared_ptr<const Scene> scene, const BimanualGras
           std::exception_ptr error;
           try {
             GraspRrt& s = *sides[static_cast<std::size_t>(k)];
-            while (!stop.stop_requested() && !exhausted(s))
+            while (!stop.stop_requested() && !clock.stopRequested() && !exhausted(s))
               if (s.step()) queue.push(k, s.acceptedTrajectory());
           } catch (...) {
             error = std::current_exception();
@@ -310,7 +311,7 @@ Plan planBimanualGraspRrt(std::shared_ptr<const Scene> scene, const BimanualGras
       try {
         std::pair<int, GraspingTrajectory> item;
         while (!pair) {
-          const TrajectoryQueue::Wait w = queue.pop(2, deadline, item);
+          const TrajectoryQueue::Wait w = queue.pop(2, clock.deadline(), item);
           if (w != TrajectoryQueue::Wait::kItem) break;
           pair = finder.add(item.first, std::move(item.second));
         }
@@ -321,7 +322,7 @@ Plan planBimanualGraspRrt(std::shared_ptr<const Scene> scene, const BimanualGras
       stopAll();
     }  // joined: the searches are idle from here on
   }
-  const double total_time = seconds(t0, Clock::now());
+  const double total_time = clock.elapsedSeconds();
 
   // The plan.
   Plan plan;
@@ -329,8 +330,8 @@ Plan planBimanualGraspRrt(std::shared_ptr<const Scene> scene, const BimanualGras
   plan.planner = "bimanual-grasp-rrt";
   plan.seed = seed;
   const GraspRrtOptions& so = o.side;
-  plan.options = {{"grasp_probability", so.grasp_probability}, {"timeout_s", o.timeout_s},
-                  {"max_iterations", static_cast<double>(o.max_iterations)},
+  plan.options = {{"grasp_probability", so.grasp_probability}, {"timeout_s", o.termination.timeout_s},
+                  {"max_iterations", static_cast<double>(o.termination.max_iterations)},
                   {"deterministic", o.deterministic ? 1.0 : 0.0},
                   {"min_quality", evaluation.min_quality}, {"min_contacts_per_hand", evaluation.min_contacts_per_hand},
                   {"single_hand_force_closure", evaluation.single_hand_force_closure ? 1.0 : 0.0},

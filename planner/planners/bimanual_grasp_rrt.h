@@ -33,18 +33,22 @@ namespace graspsim {
 
 struct BimanualGraspRrtOptions {
   /// Each side's Grasp-RRT settings. Its hand and group come from `hands` / `groups` below;
-  /// its timeout_s, max_iterations, anytime_s, accept_by_contacts and evaluation.min_contacts
-  /// are set by the bimanual planner.
+  /// its termination and anytime_s play no part (the sides run under `termination`), its
+  /// accept_by_contacts and evaluation.min_contacts are set by the bimanual planner.
   GraspRrtOptions side;
   std::array<std::string, 2> hands;   ///< "" = the scene task's two hands
   std::array<std::string, 2> groups;  ///< "" = the scene's group for each hand
   /// min_contacts_per_hand 0 = the number of fingers of the hand with fewer.
   BiGraspEvaluationOptions evaluation{.min_contacts_per_hand = 0};
-  double timeout_s = 10.0;   ///< wall clock; <= 0: none
-  long max_iterations = 0;   ///< per side; 0: unlimited
+  /// The time-out is overall, the iteration budget per side.
+  Termination termination;
   bool deterministic = false;
   /// m: spacing of the arm-against-arm check of a pair (no robot point moves more than this).
   double pair_resolution_m = 0.01;
+
+  /// Throws Error naming the field: the termination, a negative
+  /// evaluation.min_contacts_per_hand, pair_resolution_m outside [1e-4, 1] m.
+  void validate() const;
 };
 
 /// Plans a two-handed reach-and-grasp motion. Returns a Plan with status "success" or "timeout".

@@ -1,9 +1,11 @@
 #include "planners/grasp_rrt.h"
 
 #include <chrono>
+#include <cmath>
 #include <optional>
 
 #include "collision/collision_world.h"
+#include "core/arguments.h"
 #include "core/error.h"
 #include "grasp/approach_sphere.h"
 #include "motion/motion_validator.h"
@@ -31,9 +33,9 @@ struct GraspRrt::Impl {
   Impl(std::shared_ptr<const Scene> scene, const GraspRrtOptions& o, std::uint64_t seed)
       : scene_(std::move(scene)),
         o_(o),
-        hand_(scene_->robot->requireHand(o.hand.empty() ? scene_->task.hands.front() : o.hand, "--hand")),
-        group_(o.group.empty() ? scene_->groupForHand(hand_.name) : scene_->robot->requireGroup(o.group, "--group")),
-        preshape_(requirePreshape(hand_, o.preshape, "--preshape")),
+        hand_(scene_->robot->requireHand(o.hand.empty() ? scene_->task.hands.front() : o.hand, "hand")),
+        group_(o.group.empty() ? scene_->groupForHand(hand_.name) : scene_->robot->requireGroup(o.group, "group")),
+        preshape_(requirePreshape(hand_, o.preshape, "preshape")),
         world_(scene_),
         rng_(seed),
         tree_(group_.size()),
@@ -217,8 +219,8 @@ struct GraspRrt::Impl {
     Plan plan;
     plan.scene = scene_->source;
     plan.planner = "grasp-rrt";
-    plan.options = {{"grasp_probability", o_.grasp_probability}, {"timeout_s", o_.timeout_s},
-                    {"max_iterations", static_cast<double>(o_.max_iterations)}, {"anytime_s", o_.anytime_s},
+    plan.options = {{"grasp_probability", o_.grasp_probability}, {"timeout_s", o_.termination.timeout_s},
+                    {"max_iterations", static_cast<double>(o_.termination.max_iterations)}, {"anytime_s", o_.anytime_s},
                     {"min_quality", o_.evaluation.min_quality}, {"min_contacts", o_.evaluation.min_contacts},
                     {"cone_sides", o_.evaluation.cone_sides}, {"edge_resolution_m", o_.edge_resolution_m},
                     {"solution_resolution_m", o_.solution_resolution_m},
@@ -306,13 +308,29 @@ const std::string& GraspRrt::preshapeName() const { return impl_->hand_.preshape
 const Eigen::VectorXd& GraspRrt::startConfiguration() const { return impl_->q0_; }
 PlanStats GraspRrt::stats() const { return impl_->stats(); }
 
+Termination GraspRrtOptions::searchTermination() const {
+  Termination t = termination;
+  if (anytime_s > 0.0) t.timeout_s = anytime_s;
+  return t;
+}
+
+void GraspRrtOptions::validate() const {
+  requireSeconds("anytime_s", anytime_s, kMaxPlanningSeconds);
+  searchTermination().validate();
+  if (!(evaluation.min_quality >= 0.0) || !std::isfinite(evaluation.min_quality))
+    throw Error("evaluation.min_quality", "must be a finite number >= 0");
+  if (!(grasp_probability > 0.0 && grasp_probability <= 1.0)) throw Error("grasp_probability", "must lie in (0, 1]");
+  if (evaluation.min_contacts < 2) throw Error("evaluation.min_contacts", "must be at least 2");
+  requireInRange("edge_resolution_m", edge_resolution_m, 1e-4, 1.0);
+  requireInRange("solution_resolution_m", solution_resolution_m, 1e-4, 1.0);
+}
+
 Plan planGraspRrt(std::shared_ptr<const Scene> scene, const GraspRrtOptions& options, std::uint64_t seed) {
+  options.validate();
   GraspRrt search(std::move(scene), options, seed);
   const bool anytime = options.anytime_s > 0.0;
-  const double budget = anytime ? options.anytime_s : options.timeout_s;
-  const auto t0 = Clock::now();
-  while (!(options.max_iterations > 0 && search.iterations() >= options.max_iterations) &&
-         !(budget > 0.0 && seconds(t0, Clock::now()) >= budget)) {
+  const TerminationClock clock(options.searchTermination());
+  while (!clock.exhausted(search.iterations())) {
     if (search.step() && !anytime) break;
   }
   Plan plan = search.plan();

@@ -23,6 +23,7 @@
 #include <string>
 #include <vector>
 
+#include "core/termination.h"
 #include "grasp/approach.h"
 #include "grasp/grasp_evaluation.h"
 #include "grasp/hand_closing.h"
@@ -38,9 +39,11 @@ struct GraspRrtOptions {
   std::string group;                 ///< "" = the scene's group for that hand
   std::string preshape;              ///< "" = the hand's default preshape
   double grasp_probability = 0.1;    ///< per iteration (the authors' default)
-  double timeout_s = 10.0;           ///< wall clock; <= 0: none
-  long max_iterations = 0;           ///< 0: unlimited
-  double anytime_s = 0.0;            ///< > 0: keep searching this long and return the best grasp
+  /// When planGraspRrt stops (the GraspRrt class itself is stepped by its caller).
+  Termination termination;
+  /// > 0: do not stop at the first accepted grasp; search this long (instead of
+  /// termination.timeout_s) and return the best one.
+  double anytime_s = 0.0;
   double edge_resolution_m = 0.01;   ///< no robot point moves more than this between edge checks (validate: 2 mm)
   /// The solution's edges are checked again at this finer resolution (validate's): a grasp whose
   /// tree path fails is not accepted, and pruning keeps only shortcuts that pass it. Near the
@@ -61,6 +64,16 @@ struct GraspRrtOptions {
   HandClosingOptions closing;
   GraspEvaluationOptions evaluation;
   PruningOptions pruning;
+
+  /// The termination planGraspRrt runs under: `termination`, its time-out replaced by anytime_s
+  /// in an anytime search.
+  Termination searchTermination() const;
+  /// Throws Error naming the field for values no search can use: the termination (an anytime
+  /// search is bounded by anytime_s), anytime_s, grasp_probability outside (0, 1], a negative or
+  /// non-finite evaluation.min_quality, evaluation.min_contacts below 2, edge_resolution_m or
+  /// solution_resolution_m outside [1e-4, 1] m. The hand, group and preshape are checked against
+  /// the scene by the search.
+  void validate() const;
 };
 
 /// A grasping trajectory: the tree path from the start to a grasping pose, its pruned version

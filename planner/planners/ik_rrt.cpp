@@ -42,8 +42,7 @@ Plan planIkRrt(std::shared_ptr<const Scene> scene, const BaselineOptions& option
       }
       goals = std::move(kept);
     }
-    if (c.o.max_iterations > 0 && iteration >= c.o.max_iterations) break;
-    if (c.outOfTime()) break;
+    if (c.clock.exhausted(iteration)) break;
     if (u01(c.rng) >= c.o.ik_probability) {
       rrt->iterate(c.rng);
       continue;

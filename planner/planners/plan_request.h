@@ -4,7 +4,8 @@
 // checks of those options and the dispatch to the planner. One place for both front ends, so
 // that the same request gives the same plan from either.
 //
-// Error messages name the options as the command line spells them ("--timeout").
+// Error messages name the request's fields ("termination.timeout_s", "baseline.grasp_count");
+// the front ends say them in their own words (tools/graspsim/option_names.h).
 
 #include <cstdint>
 #include <memory>
@@ -36,14 +37,14 @@ struct BaselinePlanArgs {
 struct PlanRequest {
   std::string planner = "grasp-rrt";  ///< grasp-rrt, bimanual, rrt, ik-rrt
   std::uint64_t seed = 1;
-  GraspRrtOptions rrt;  ///< budget, hand, criterion (rrt.evaluation.criterion), ...: shared by all planners
+  GraspRrtOptions rrt;  ///< termination, hand, criterion (rrt.evaluation.criterion), ...: shared by all planners
   BimanualPlanArgs bimanual;
   BaselinePlanArgs baseline;
 };
 
-/// Throws Error naming the option when the request cannot be planned: budgets out of range,
-/// an unbounded search, an unknown planner, baseline settings out of range, the lift criterion
-/// for a baseline.
+/// Throws Error naming the field when the request cannot be planned: GraspRrtOptions::validate
+/// (the termination, the shared search settings), an unknown planner, baseline or bimanual
+/// settings out of range, the lift criterion for a baseline.
 void checkPlanRequest(const PlanRequest& request);
 
 /// Checks the request and plans it with the planner it names (the bimanual one also for a
@@ -56,14 +57,14 @@ bool isBaselinePlanner(const std::string& planner);
 /// planner is left at Grasp-RRT and no single hand is named.
 bool useBimanualPlanner(const std::string& planner, const Scene& scene, const std::string& hand);
 
-/// Runs the bimanual planner: `rrt` gives each side's Grasp-RRT settings and the budget
-/// (timeout_s overall, max_iterations per side, evaluation.min_quality = ϱ_min of the union).
-/// Throws Error for options the bimanual planner does not have (--anytime, --save-search,
-/// --group, --min-contacts other than its default).
+/// Runs the bimanual planner: `rrt` gives each side's Grasp-RRT settings and the termination
+/// (the time-out overall, the iteration budget per side; evaluation.min_quality = ϱ_min of the
+/// union). Throws Error naming the field for options the bimanual planner does not have
+/// (anytime_s, record_search, group, hand, evaluation.min_contacts other than its default).
 Plan planBimanual(std::shared_ptr<const Scene> scene, const GraspRrtOptions& rrt, const BimanualPlanArgs& o,
                   std::uint64_t seed);
 
-/// Checks the baseline arguments (throws Error naming the option).
+/// Checks the baseline arguments (throws Error naming the field, "baseline.grasp_count").
 void validateBaselineArgs(const BaselinePlanArgs& args);
 /// The baseline options from the shared Grasp-RRT options (hand, group, preshape, budget,
 /// quality, edge resolution) and the baseline arguments; loads the files named there.

@@ -19,7 +19,7 @@ Plan planStepwiseRrt(std::shared_ptr<const Scene> scene, const BaselineOptions& 
                    [&](int a, int b) { return c.grasps->grasps[a].quality > c.grasps->grasps[b].quality; });
   GraspGoal goal;
   for (int i : order) {
-    if (c.outOfTime()) break;
+    if (c.clock.outOfTime()) break;
     goal = c.goalFor(i, c.q_start, c.o.ik);
     if (goal.grasp >= 0) break;
   }
@@ -37,10 +37,9 @@ Plan planStepwiseRrt(std::shared_ptr<const Scene> scene, const BaselineOptions& 
   std::optional<std::vector<Eigen::VectorXd>> pruned;
   long iterations = 0;
   int nodes = 0;
-  while (!pruned && !c.outOfTime()) {
-    if (c.o.max_iterations > 0 && iterations >= c.o.max_iterations) break;
-    rrt.max_iterations = c.o.max_iterations > 0 ? c.o.max_iterations - iterations : 0;
-    rrt.timeout_s = c.o.timeout_s > 0.0 ? std::max(c.remaining(), 1e-9) : 0.0;
+  while (!pruned && !c.clock.outOfTime()) {
+    if (c.clock.iterationsDone(iterations)) break;
+    rrt.termination = c.clock.remaining(iterations);
     RrtConnectResult r = planRrtConnect(*c.validator, c.q_start, goal.q, c.rng, rrt);
     iterations += r.iterations;
     nodes = r.nodes;

@@ -138,8 +138,8 @@ TEST(RrtConnect, SolvesAFreeProblemWithValidEdges) {
   const Eigen::VectorXd start = g.gather(scene->q_start);
   const Eigen::VectorXd goal = randomValid(v, rng);
   RrtConnectOptions o;
-  o.timeout_s = 0.0;
-  o.max_iterations = 5000;
+  o.termination.timeout_s = 0.0;
+  o.termination.max_iterations = 5000;
   const RrtConnectResult r = planRrtConnect(v, start, goal, rng, o);
   ASSERT_TRUE(r.solved);
   ASSERT_GE(r.path.size(), 2u);
@@ -272,8 +272,8 @@ TEST(Reachability, MapsSampledPosesAndRoundTrips) {
 
 BaselineOptions baselineBudget() {
   BaselineOptions o;
-  o.timeout_s = 0.0;  // budgets decide: deterministic
-  o.max_iterations = 3000;
+  o.termination.timeout_s = 0.0;  // budgets decide: deterministic
+  o.termination.max_iterations = 3000;
   o.grasp_planner = fewGrasps(10);
   return o;
 }
@@ -317,8 +317,8 @@ TEST(StepwiseRrt, APathThatFailsTheSolutionCheckIsPlannedAgain) {
   // the planner plan again, so that every returned plan passes the contract's 2 mm check.
   // Several seeds, so that some of them meet such a path whatever the rounding of the day.
   BaselineOptions o;
-  o.timeout_s = 0.0;
-  o.max_iterations = 5000;
+  o.termination.timeout_s = 0.0;
+  o.termination.max_iterations = 5000;
   o.grasp_planner.count = 10;
   o.edge_resolution_m = 1.0;
   double failing = 0.0;
@@ -350,10 +350,10 @@ TEST(BaselinesContract, SameSeedSamePlan) {
 
 TEST(Baselines, RefuseAnUnboundedSearch) {
   BaselineOptions o;
-  o.timeout_s = 0.0;
-  o.max_iterations = 0;
-  EXPECT_NE(test::errorOf([&] { planIkRrt(compareFree(), o, 1); }).find("--timeout"), std::string::npos);
-  EXPECT_NE(test::errorOf([&] { planStepwiseRrt(compareFree(), o, 1); }).find("--timeout"), std::string::npos);
+  o.termination.timeout_s = 0.0;
+  o.termination.max_iterations = 0;
+  EXPECT_NE(test::errorOf([&] { planIkRrt(compareFree(), o, 1); }).find("termination"), std::string::npos);
+  EXPECT_NE(test::errorOf([&] { planStepwiseRrt(compareFree(), o, 1); }).find("termination"), std::string::npos);
 }
 
 TEST(Baselines, ReachabilityMapMustMatchTheGroup) {
@@ -366,7 +366,7 @@ TEST(Baselines, ReachabilityMapMustMatchTheGroup) {
                              hand.approach_G, scene->q_start, ro, 1));
   BaselineOptions o = baselineBudget();
   o.reachability = map;
-  EXPECT_NE(test::errorOf([&] { planStepwiseRrt(scene, o, 1); }).find("--reachability"), std::string::npos);
+  EXPECT_NE(test::errorOf([&] { planStepwiseRrt(scene, o, 1); }).find("reachability: the map is for group"), std::string::npos);
 }
 
 }  // namespace

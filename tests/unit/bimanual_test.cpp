@@ -174,8 +174,8 @@ TEST(SimultaneousMotion, FindsArmsThatMeetThoughEachAloneIsFree) {
 
 BimanualGraspRrtOptions budget(long iterations_per_side, bool deterministic) {
   BimanualGraspRrtOptions o;
-  o.timeout_s = 0.0;  // the iteration budget decides
-  o.max_iterations = iterations_per_side;
+  o.termination.timeout_s = 0.0;  // the iteration budget decides
+  o.termination.max_iterations = iterations_per_side;
   o.deterministic = deterministic;
   return o;
 }
@@ -286,14 +286,15 @@ TEST(BimanualGraspRrtOptions, BadInputNamesTheField) {
   const auto s = scene("sideboard_wok");
   BimanualGraspRrtOptions o = budget(10, true);
   o.hands = {"left", "left"};
-  EXPECT_NE(errorOf([&] { planBimanualGraspRrt(s, o, 1); }).find("--hand"), std::string::npos);
+  EXPECT_NE(errorOf([&] { planBimanualGraspRrt(s, o, 1); }).find("hands: "), std::string::npos);
   o.hands = {"left", "middle"};
-  EXPECT_NE(errorOf([&] { planBimanualGraspRrt(s, o, 1); }).find("--hand"), std::string::npos);
+  EXPECT_NE(errorOf([&] { planBimanualGraspRrt(s, o, 1); }).find("hands: unknown hand 'middle'"), std::string::npos);
   const auto single = scene("reference_can");
   EXPECT_NE(errorOf([&] { planBimanualGraspRrt(single, budget(10, true), 1); }).find("task.hands"), std::string::npos);
   BimanualGraspRrtOptions unbounded;
-  unbounded.timeout_s = 0.0;
-  EXPECT_NE(errorOf([&] { planBimanualGraspRrt(s, unbounded, 1); }).find("--timeout"), std::string::npos);
+  unbounded.termination.timeout_s = 0.0;
+  EXPECT_NE(errorOf([&] { planBimanualGraspRrt(s, unbounded, 1); }).find("termination: give a time-out or an iteration budget"),
+            std::string::npos);
 }
 
 }  // namespace

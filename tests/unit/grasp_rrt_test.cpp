@@ -5,6 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <stop_token>
+
 #include "collision/collision_world.h"
 #include "motion/motion_validator.h"
 #include "planners/grasp_rrt.h"
@@ -19,8 +22,8 @@ using test::sourcePath;
 
 GraspRrtOptions budget(long iterations) {
   GraspRrtOptions o;
-  o.timeout_s = 0.0;  // the iteration budget decides: deterministic
-  o.max_iterations = iterations;
+  o.termination.timeout_s = 0.0;  // the iteration budget decides: deterministic
+  o.termination.max_iterations = iterations;
   return o;
 }
 
@@ -89,6 +92,35 @@ TEST(GraspRrtContract, SameSeedSamePlan) {
   EXPECT_EQ(a.grasp.quality, b.grasp.quality);
   EXPECT_EQ(a.stats.nodes, b.stats.nodes);
   EXPECT_EQ(a.stats.approach_sphere_counts, b.stats.approach_sphere_counts);
+}
+
+// One termination for every planner: its checks name the fields, and an external stop ends a
+// search as a time-out would (a "timeout" plan, not an error).
+TEST(Termination, ChecksNameTheFieldsAndAStopEndsTheSearch) {
+  Termination t;
+  t.timeout_s = 0.0;
+  EXPECT_NE(test::errorOf([&] { t.validate(); }).find("termination: give a time-out or an iteration budget"), std::string::npos);
+  t.timeout_s = NAN;
+  EXPECT_NE(test::errorOf([&] { t.validate(); }).find("termination.timeout_s: must be a finite number of seconds"),
+            std::string::npos);
+  t.timeout_s = 1.0;
+  t.max_iterations = -1;
+  EXPECT_NE(test::errorOf([&] { t.validate(); }).find("termination.max_iterations: must be >= 0"), std::string::npos);
+
+  const TerminationClock clock(Termination{0.0, 100, {}});
+  EXPECT_FALSE(clock.exhausted(99));
+  EXPECT_TRUE(clock.exhausted(100));
+  EXPECT_EQ(clock.remaining(40).max_iterations, 60);
+  EXPECT_LE(clock.remaining(40).timeout_s, 0.0) << "no time-out stays none";
+
+  const auto scene = loadScene(sourcePath("scenes/reference_can.yaml"));
+  std::stop_source stop;
+  GraspRrtOptions o = budget(3000);
+  o.termination.stop = stop.get_token();
+  stop.request_stop();
+  const Plan plan = planGraspRrt(scene, o, 1);
+  EXPECT_EQ(plan.status, "timeout");
+  EXPECT_EQ(plan.stats.iterations, 0);
 }
 
 }  // namespace

@@ -149,7 +149,7 @@ int main(int argc, char** argv) {
       // Ours.
       std::mt19937_64 rng(seed + static_cast<unsigned>(r));
       graspsim::RrtConnectOptions ro;
-      ro.timeout_s = timeout;
+      ro.termination.timeout_s = timeout;
       auto t = Clock::now();
       const auto mine = graspsim::planRrtConnect(validator, start, goal, rng, ro);
       const double t_ours = std::chrono::duration<double>(Clock::now() - t).count();

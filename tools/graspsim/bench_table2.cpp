@@ -95,12 +95,12 @@ int runTable2Suite(const Table2Options& o) {
         Plan plan;
         if (planner == "grasp-rrt") {
           GraspRrtOptions g;
-          g.timeout_s = o.timeout;
+          g.termination.timeout_s = o.timeout;
           g.grasp_probability = o.grasp_probability;
           plan = planGraspRrt(scene, g, seed);
         } else {
           GraspRrtOptions common;
-          common.timeout_s = o.timeout;
+          common.termination.timeout_s = o.timeout;
           BaselinePlanArgs args;
           args.grasp_count = grasp_count;
           BaselineOptions b = baselineOptions(common, args);

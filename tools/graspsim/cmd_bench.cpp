@@ -82,7 +82,7 @@ int runBench(const BenchOptions& o) {
   }
   GraspRrtOptions rrt;
   rrt.hand = o.hand;
-  rrt.timeout_s = o.timeout;
+  rrt.termination.timeout_s = o.timeout;
   rrt.evaluation.min_quality = o.min_quality;
   rrt.evaluation.criterion = parseGraspCriterion(o.criterion, "--criterion");
   rrt.grasp_probability = o.grasp_probability;

@@ -26,10 +26,7 @@ struct GraspsOptions {
 };
 
 int runGrasps(const GraspsOptions& o) {
-  if (o.planner.count < 1) throw Error("--count", "must be at least 1");
-  if (o.planner.max_trials < 0) throw Error("--trials", "must be >= 0 (0: 200 per grasp wanted)");
-  requireSeconds("--timeout", o.planner.timeout_s, kMaxPlanningSeconds);
-  if (!(o.planner.evaluation.min_quality >= 0.0)) throw Error("--min-quality", "must be >= 0");
+  o.planner.validate();  // before the scene is read: usage mistakes fail fast
   requireOutputDirectory(o.out);
   const auto scene = loadScene(o.scene);
   const GraspSet set = planGrasps(scene, o.planner, o.seed);

@@ -71,8 +71,8 @@ void addPlanCommand(CLI::App& root, int& exit_code) {
   sub->add_option("--group", o->request.rrt.group, "Planning group (default: the scene's for the hand)");
   sub->add_option("--preshape", o->request.rrt.preshape, "Hand preshape (default: the hand's first)");
   sub->add_option("--seed", o->request.seed, "Random seed")->capture_default_str();
-  sub->add_option("--timeout", o->request.rrt.timeout_s, "Wall-clock time-out in s (0: none)")->capture_default_str();
-  sub->add_option("--iterations", o->request.rrt.max_iterations, "Iteration budget (0: unlimited)")->capture_default_str();
+  sub->add_option("--timeout", o->request.rrt.termination.timeout_s, "Wall-clock time-out in s (0: none)")->capture_default_str();
+  sub->add_option("--iterations", o->request.rrt.termination.max_iterations, "Iteration budget (0: unlimited)")->capture_default_str();
   sub->add_option("--min-quality", o->request.rrt.evaluation.min_quality, "Minimum grasp quality rho (0: any force-closure grasp)")
       ->capture_default_str();
   sub->add_option("--min-contacts", o->request.rrt.evaluation.min_contacts, "Minimum contacts on the object")->capture_default_str();

@@ -55,11 +55,13 @@ void writeSummary(const Scene& scene, const Plan& plan, const RunOptions& o, con
 }
 
 int runRun(const RunOptions& o) {
-  requireSeconds("--timeout", o.timeout, kMaxPlanningSeconds);
+  GraspRrtOptions rrt;
+  rrt.termination.timeout_s = o.timeout;
+  rrt.termination.max_iterations = o.iterations;
+  rrt.evaluation.min_quality = o.min_quality;
+  rrt.evaluation.criterion = parseGraspCriterion(o.criterion, "--criterion");
+  rrt.validate();  // before the scene is read: usage mistakes fail fast
   const SqueezeMode squeeze = squeezeModeFromName(o.squeeze, "--squeeze");
-  if (o.iterations < 0) throw Error("--iterations", "must be >= 0 (0: unlimited)");
-  if (o.timeout == 0.0 && o.iterations == 0) throw Error("--timeout", "0 needs an --iterations budget");
-  if (!(o.min_quality >= 0.0) || !std::isfinite(o.min_quality)) throw Error("--min-quality", "must be a finite number >= 0");
   checkFrameOutput(o.frames);
   const auto scene = loadScene(o.scene);
   // Outputs can be written before the long work starts, and nothing an earlier run left in
@@ -75,11 +77,6 @@ int runRun(const RunOptions& o) {
   }
   if (!o.frames.dir.empty()) prepareFrameDirectory(o.frames);
 
-  GraspRrtOptions rrt;
-  rrt.timeout_s = o.timeout;
-  rrt.max_iterations = o.iterations;
-  rrt.evaluation.min_quality = o.min_quality;
-  rrt.evaluation.criterion = parseGraspCriterion(o.criterion, "--criterion");
   const bool bimanual = useBimanualPlanner("grasp-rrt", *scene, "");
   rrt.record_search = !bimanual;  // the bimanual planner records no search
   const Plan plan = bimanual ? planBimanual(scene, rrt, {}, o.seed) : planGraspRrt(scene, rrt, o.seed);

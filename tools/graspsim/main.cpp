@@ -1,5 +1,6 @@
 // graspsim: the command-line front end. Subcommands live in cmd_*.cpp; this file only wires
-// them up and turns a graspsim::Error into one line on stderr with exit code 2.
+// them up and turns a graspsim::Error into one line on stderr with exit code 2, in the command
+// line's words (option_names.h).
 
 #include <CLI/CLI.hpp>
 #include <exception>
@@ -8,6 +9,7 @@
 
 #include "commands.h"
 #include "core/error.h"
+#include "option_names.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"graspsim: simultaneous grasp and motion planning (Grasp-RRT) with Bullet checking and rendering"};
@@ -39,7 +41,7 @@ int main(int argc, char** argv) {
     std::cerr << "graspsim: " << e.what() << " (see --help)\n";
     return 2;
   } catch (const graspsim::Error& e) {
-    std::cerr << "graspsim: " << e.what() << '\n';
+    std::cerr << "graspsim: " << graspsim::cli::commandLineMessage(e) << '\n';
     return 2;
   } catch (const std::filesystem::filesystem_error& e) {
     // A path the user gave that cannot be read or written is bad input, not a bug; commands

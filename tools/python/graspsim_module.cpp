@@ -36,6 +36,7 @@
 #include "collision/collision_world.h"
 #include "core/arguments.h"
 #include "core/error.h"
+#include "../graspsim/option_names.h"
 #include "dynamics/lift_test.h"
 #include "grasp/contact_quality.h"
 #include "plan/plan.h"
@@ -367,8 +368,8 @@ PYBIND11_MODULE(_graspsim, m) {
         PlanRequest r;
         r.planner = planner;
         r.seed = seed;
-        r.rrt.timeout_s = timeout;
-        r.rrt.max_iterations = iterations;
+        r.rrt.termination.timeout_s = timeout;
+        r.rrt.termination.max_iterations = iterations;
         r.rrt.evaluation.criterion = parseGraspCriterion(criterion, "--criterion");
         r.rrt.evaluation.min_quality = min_quality;
         if (min_contacts) r.rrt.evaluation.min_contacts = *min_contacts;
@@ -387,7 +388,11 @@ PYBIND11_MODULE(_graspsim, m) {
         r.baseline.grasp_count = grasp_count;
         r.baseline.ik_probability = ik_probability;
         py::gil_scoped_release release;
-        return planRequest(scene, r);
+        try {
+          return planRequest(scene, r);
+        } catch (const Error& e) {
+          throw Error(cli::commandLineMessage(e));  // the keyword arguments are the CLI's flags: the same words
+        }
       },
       py::arg("scene"), py::arg("planner"), py::arg("seed"), py::arg("timeout"), py::arg("iterations"), py::arg("criterion"),
       py::arg("min_quality"), py::arg("hand"), py::arg("group"), py::arg("preshape"), py::arg("anytime"),
@@ -564,7 +569,11 @@ PYBIND11_MODULE(_graspsim, m) {
         o.length = length;
         o.object = object;
         py::gil_scoped_release release;
-        return contactQualityJson(contacts, o, where);
+        try {
+          return contactQualityJson(contacts, o, where);
+        } catch (const Error& e) {
+          throw Error(cli::commandLineMessage(e));  // as `graspsim quality` says it
+        }
       },
       py::arg("points"), py::arg("normals"), py::arg("tangents"), py::arg("mu"), py::arg("sides"), py::arg("com"),
       py::arg("length"), py::arg("object"), py::arg("where"));
