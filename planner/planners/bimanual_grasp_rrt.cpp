@@ -221,112 +221,126 @@ void sumStats(PlanStats& total, const PlanStats& s) {
   for (const auto& [k, v] : s.extra) total.extra[k] += v;
 }
 
-}  // namespace
+/// The sides' searches as one source of grasping trajectories for Alg. 4's loop: next() gives
+/// the next trajectory either side accepts, or nothing when the searches are over. Two ways to
+/// run them, one pairing loop (pairUp) for both.
+using SideTrajectory = std::pair<int, GraspingTrajectory>;
+using Sides = std::array<std::unique_ptr<GraspRrt>, 2>;
 
-bool isBimanualTask(const Scene& scene) { return scene.task.hands.size() == 2; }
+/// Both searches stepped in turn on the calling thread, one iteration each: with an iteration
+/// budget the same seed gives the same trajectories in the same order.
+class InterleavedSides {
+ public:
+  InterleavedSides(Sides& sides, const TerminationClock& clock) : sides_(sides), clock_(clock) {}
 
-void BimanualGraspRrtOptions::validate() const {
-  termination.validate();
-  if (evaluation.min_contacts_per_hand < 0)
-    throw Error("evaluation.min_contacts_per_hand", "must be >= 0 (0: the number of fingers)");
-  requireInRange("pair_resolution_m", pair_resolution_m, 1e-4, 1.0);
+  std::optional<SideTrajectory> next() {
+    while (!(done(0) && done(1)) && !clock_.outOfTime()) {
+      const int k = turn_;
+      turn_ = 1 - turn_;
+      GraspRrt& s = *sides_[static_cast<std::size_t>(k)];
+      if (!done(k) && s.step()) return SideTrajectory{k, s.acceptedTrajectory()};
+    }
+    return std::nullopt;
+  }
+
+ private:
+  bool done(int k) const { return clock_.iterationsDone(sides_[static_cast<std::size_t>(k)]->iterations()); }
+  Sides& sides_;
+  const TerminationClock& clock_;
+  int turn_ = 0;
+};
+
+/// Each search on its own thread, handing its trajectories over through a queue; which pair is
+/// found first depends on timing. The threads stop and are joined when this is destroyed (also
+/// when the pairing loop throws), before anyone reads the searches again.
+class ThreadedSides {
+ public:
+  ThreadedSides(Sides& sides, const TerminationClock& clock) : clock_(clock) {
+    for (int k = 0; k < 2; ++k) {
+      threads_[static_cast<std::size_t>(k)] = std::jthread([this, &sides, k](std::stop_token stop) {
+        std::exception_ptr error;
+        try {
+          GraspRrt& s = *sides[static_cast<std::size_t>(k)];
+          while (!stop.stop_requested() && !clock_.stopRequested() && !clock_.iterationsDone(s.iterations()))
+            if (s.step()) queue_.push(k, s.acceptedTrajectory());
+        } catch (...) {
+          error = std::current_exception();
+        }
+        queue_.finish(k, error);
+      });
+    }
+  }
+
+  std::optional<SideTrajectory> next() {
+    SideTrajectory item;
+    if (queue_.pop(2, clock_.deadline(), item) != TrajectoryQueue::Wait::kItem) return std::nullopt;
+    return item;
+  }
+
+ private:
+  const TerminationClock& clock_;
+  TrajectoryQueue queue_;  // before the threads: it outlives them
+  std::array<std::jthread, 2> threads_;
+};
+
+/// Alg. 4's main loop: each new trajectory is paired with the other side's stored ones until a
+/// pair passes (indices into finder.stored) or the sides have no more.
+template <class Source>
+std::optional<std::array<std::size_t, 2>> pairUp(Source& source, PairFinder& finder) {
+  while (auto item = source.next())
+    if (auto pair = finder.add(item->first, std::move(item->second))) return pair;
+  return std::nullopt;
 }
 
-Plan planBimanualGraspRrt(std::shared_ptr<const Scene> scene, const BimanualGraspRrtOptions& o, std::uint64_t seed) {
-  o.validate();
-  // Which hands and groups.
+/// The two hands: the options', else the scene task's.
+std::array<std::string, 2> bimanualHands(const Scene& scene, const BimanualGraspRrtOptions& o) {
   std::array<std::string, 2> hands = o.hands;
   for (int k = 0; k < 2; ++k) {
     if (!hands[k].empty()) continue;
-    if (!isBimanualTask(*scene)) throw Error(scene->source, "task.hands: the bimanual planner needs two hands");
-    hands[k] = scene->task.hands[static_cast<std::size_t>(k)];
+    if (!isBimanualTask(scene)) throw Error(scene.source, "task.hands: the bimanual planner needs two hands");
+    hands[k] = scene.task.hands[static_cast<std::size_t>(k)];
   }
   if (hands[0] == hands[1])
     throw Error("hands", "the bimanual planner needs two different hands, got '" + hands[0] + "' twice");
+  return hands;
+}
 
-  BiGraspEvaluationOptions evaluation = o.evaluation;
-  if (evaluation.min_contacts_per_hand <= 0) {
-    const std::size_t a = scene->robot->requireHand(hands[0], "hands").fingers.size();
-    const std::size_t b = scene->robot->requireHand(hands[1], "hands").fingers.size();
-    evaluation.min_contacts_per_hand = static_cast<int>(std::min(a, b));
-  }
+/// How a side scores a hand alone: n_contact contacts and, if asked, force closure with any ϱ;
+/// the pair is judged by its union (BiGraspEvaluation).
+GraspEvaluationOptions sideEvaluation(const BiGraspEvaluationOptions& pair) {
+  GraspEvaluationOptions e;
+  e.min_contacts = pair.min_contacts_per_hand;
+  e.min_quality = 0.0;
+  e.cone_sides = pair.cone_sides;
+  e.ows_samples = pair.ows_samples;
+  e.criterion = GraspCriterion::kForceClosure;
+  e.lift = pair.lift;
+  return e;
+}
 
-  // The two searches, each with its own random stream derived from the run seed.
-  std::mt19937_64 seeder(seed);
-  std::array<std::unique_ptr<GraspRrt>, 2> sides;
-  for (int k = 0; k < 2; ++k) {
-    GraspRrtOptions so = o.side;
-    so.hand = hands[k];
-    so.group = o.groups[k];
-    so.record_search = false;
-    so.evaluation.min_contacts = evaluation.min_contacts_per_hand;
-    so.evaluation.cone_sides = evaluation.cone_sides;
-    so.evaluation.ows_samples = evaluation.ows_samples;
-    so.evaluation.min_quality = 0.0;  // a hand alone need only be force closure, if anything
-    so.evaluation.criterion = GraspCriterion::kForceClosure;  // the pair is judged by its union
-    so.accept_by_contacts = !evaluation.single_hand_force_closure;
-    so.check_solution_path = false;  // PairFinder checks the few trajectories that pair up
-    sides[static_cast<std::size_t>(k)] = std::make_unique<GraspRrt>(scene, so, seeder());
-  }
-  for (int a : sides[0]->group().q_indices)
-    for (int b : sides[1]->group().q_indices)
-      if (a == b)
-        throw Error("groups", "groups " + sides[0]->group().name + " and " + sides[1]->group().name +
-                                   " share joints: the bimanual planner needs independent arms");
-  PairFinder finder(scene, {sides[0].get(), sides[1].get()}, evaluation, o.pair_resolution_m,
-                    o.side.edge_resolution_m, o.side.solution_resolution_m, o.side.pruning);
+/// A side accepts a grasp with n_contact contacts on the object (or, with
+/// single_hand_force_closure, a force-closure grasp) without checking its tree path: the
+/// PairFinder checks the few trajectories that pair up.
+GraspAcceptance sideAcceptance(const BiGraspEvaluationOptions& pair) {
+  if (pair.single_hand_force_closure)
+    return [](const GraspUnderTest& g) {
+      GraspScore s = g.evaluate();
+      if (!s.candidate) s.accepted = false;
+      return s;
+    };
+  return [n = pair.min_contacts_per_hand](const GraspUnderTest& g) {
+    GraspScore s;
+    s.contacts = static_cast<int>(g.closing.contacts.size());
+    s.accepted = s.contacts >= n;
+    return s;
+  };
+}
 
-  const TerminationClock clock(o.termination);
-  auto exhausted = [&](const GraspRrt& s) { return clock.iterationsDone(s.iterations()); };
-  std::optional<std::array<std::size_t, 2>> pair;
-
-  if (o.deterministic) {
-    // Alg. 4 with the two searches interleaved, one iteration each in turn.
-    while (!pair && !(exhausted(*sides[0]) && exhausted(*sides[1])) && !clock.timeUp() && !clock.stopRequested()) {
-      for (int k = 0; k < 2 && !pair; ++k) {
-        GraspRrt& s = *sides[static_cast<std::size_t>(k)];
-        if (!exhausted(s) && s.step()) pair = finder.add(k, s.acceptedTrajectory());
-      }
-    }
-  } else {
-    TrajectoryQueue queue;
-    {
-      std::array<std::jthread, 2> threads;
-      for (int k = 0; k < 2; ++k) {
-        threads[static_cast<std::size_t>(k)] = std::jthread([&, k](std::stop_token stop) {
-          std::exception_ptr error;
-          try {
-            GraspRrt& s = *sides[static_cast<std::size_t>(k)];
-            while (!stop.stop_requested() && !clock.stopRequested() && !exhausted(s))
-              if (s.step()) queue.push(k, s.acceptedTrajectory());
-          } catch (...) {
-            error = std::current_exception();
-          }
-          queue.finish(k, error);
-        });
-      }
-      auto stopAll = [&] {
-        for (auto& t : threads) t.request_stop();
-      };
-      try {
-        std::pair<int, GraspingTrajectory> item;
-        while (!pair) {
-          const TrajectoryQueue::Wait w = queue.pop(2, clock.deadline(), item);
-          if (w != TrajectoryQueue::Wait::kItem) break;
-          pair = finder.add(item.first, std::move(item.second));
-        }
-      } catch (...) {
-        stopAll();
-        throw;  // the jthreads join on the way out
-      }
-      stopAll();
-    }  // joined: the searches are idle from here on
-  }
-  const double total_time = clock.elapsedSeconds();
-
-  // The plan.
+Plan bimanualPlan(const Scene& scene, const BimanualGraspRrtOptions& o, const BiGraspEvaluationOptions& evaluation,
+                  std::uint64_t seed, const Sides& sides, const PairFinder& finder,
+                  const std::optional<std::array<std::size_t, 2>>& pair, double total_time) {
   Plan plan;
-  plan.scene = scene->source;
+  plan.scene = scene.source;
   plan.planner = "bimanual-grasp-rrt";
   plan.seed = seed;
   const GraspRrtOptions& so = o.side;
@@ -345,7 +359,7 @@ Plan planBimanualGraspRrt(std::shared_ptr<const Scene> scene, const BimanualGras
     plan.options.insert({{"criterion_lift", 1.0}, {"lift_min_margin", l.min_margin}, {"lift_safety_factor", l.safety_factor},
                          {"lift_friction_margin", l.friction_margin}, {"lift_tilt_deg", l.tilt_deg}});
   }
-  const RobotModel& m = scene->robot->model;
+  const RobotModel& m = scene.robot->model;
   plan.status = pair ? "success" : "timeout";
   plan.grasp.hand = "both";
   for (int k = 0; k < 2; ++k) {
@@ -360,7 +374,7 @@ Plan planBimanualGraspRrt(std::shared_ptr<const Scene> scene, const BimanualGras
       arm.path = st.trajectory.path;
       arm.pruned_path = st.trajectory.pruned_path;
       // The hand's own wrench-space figures, for the record.
-      arm.grasp = handGrasp(*scene, s, st.trajectory.closing, finder.evaluator().score(st.trajectory.closing.contacts));
+      arm.grasp = handGrasp(scene, s, st.trajectory.closing, finder.evaluator().score(st.trajectory.closing.contacts));
       plan.grasp.hand_joint_values.insert(arm.grasp.hand_joint_values.begin(), arm.grasp.hand_joint_values.end());
       plan.grasp.contacts.insert(plan.grasp.contacts.end(), arm.grasp.contacts.begin(), arm.grasp.contacts.end());
     }
@@ -381,6 +395,58 @@ Plan planBimanualGraspRrt(std::shared_ptr<const Scene> scene, const BimanualGras
   finder.addStats(plan.stats);
   plan.stats.total_time_s = total_time;
   return plan;
+}
+
+}  // namespace
+
+bool isBimanualTask(const Scene& scene) { return scene.task.hands.size() == 2; }
+
+void BimanualGraspRrtOptions::validate() const {
+  termination.validate();
+  if (evaluation.min_contacts_per_hand < 0)
+    throw Error("evaluation.min_contacts_per_hand", "must be >= 0 (0: the number of fingers)");
+  requireInRange("pair_resolution_m", pair_resolution_m, 1e-4, 1.0);
+}
+
+Plan planBimanualGraspRrt(std::shared_ptr<const Scene> scene, const BimanualGraspRrtOptions& o, std::uint64_t seed) {
+  o.validate();
+  const std::array<std::string, 2> hands = bimanualHands(*scene, o);
+  BiGraspEvaluationOptions evaluation = o.evaluation;
+  if (evaluation.min_contacts_per_hand <= 0) {
+    const std::size_t a = scene->robot->requireHand(hands[0], "hands").fingers.size();
+    const std::size_t b = scene->robot->requireHand(hands[1], "hands").fingers.size();
+    evaluation.min_contacts_per_hand = static_cast<int>(std::min(a, b));
+  }
+
+  // The two searches, each with its own random stream derived from the run seed.
+  std::mt19937_64 seeder(seed);
+  Sides sides;
+  for (int k = 0; k < 2; ++k) {
+    GraspRrtOptions so = o.side;
+    so.hand = hands[k];
+    so.group = o.groups[k];
+    so.record_search = false;
+    so.evaluation = sideEvaluation(evaluation);
+    sides[static_cast<std::size_t>(k)] = std::make_unique<GraspRrt>(scene, so, seeder(), sideAcceptance(evaluation));
+  }
+  for (int a : sides[0]->group().q_indices)
+    for (int b : sides[1]->group().q_indices)
+      if (a == b)
+        throw Error("groups", "groups " + sides[0]->group().name + " and " + sides[1]->group().name +
+                                  " share joints: the bimanual planner needs independent arms");
+  PairFinder finder(scene, {sides[0].get(), sides[1].get()}, evaluation, o.pair_resolution_m,
+                    o.side.edge_resolution_m, o.side.solution_resolution_m, o.side.pruning);
+
+  const TerminationClock clock(o.termination);
+  std::optional<std::array<std::size_t, 2>> pair;
+  if (o.deterministic) {
+    InterleavedSides source(sides, clock);
+    pair = pairUp(source, finder);
+  } else {
+    ThreadedSides source(sides, clock);
+    pair = pairUp(source, finder);
+  }  // threads joined: the searches are idle from here on
+  return bimanualPlan(*scene, o, evaluation, seed, sides, finder, pair, clock.elapsedSeconds());
 }
 
 }  // namespace graspsim

@@ -11,8 +11,10 @@
 // other arm at its start; only arm-against-arm contacts are new when both move.
 //
 // The sides accept a grasp with at least n_contact contacts on the object (its force closure is
-// the pair's business), or, with single_hand_force_closure, only force-closure grasps.
+// the pair's business), or, with single_hand_force_closure, only force-closure grasps: their
+// GraspAcceptance, passed to each side's GraspRrt.
 //
+// One pairing loop (Alg. 4) takes the sides' trajectories from either of two sources.
 // Deterministic mode: both searches are stepped alternately on the calling thread; with an
 // iteration budget (no time-out) the same seed then gives the same plan. In threaded mode each
 // side's search is still determined by the seed, but which pair is found first depends on timing.
@@ -32,9 +34,10 @@
 namespace graspsim {
 
 struct BimanualGraspRrtOptions {
-  /// Each side's Grasp-RRT settings. Its hand and group come from `hands` / `groups` below;
-  /// its termination and anytime_s play no part (the sides run under `termination`), its
-  /// accept_by_contacts and evaluation.min_contacts are set by the bimanual planner.
+  /// Each side's Grasp-RRT settings. Its hand and group come from `hands` / `groups` below; its
+  /// termination, anytime_s and record_search play no part (the sides run under `termination`);
+  /// its evaluation is replaced by a hand's share of `evaluation` (n_contact contacts, force
+  /// closure with any ϱ), and the sides accept grasps by the bimanual planner's rule.
   GraspRrtOptions side;
   std::array<std::string, 2> hands;   ///< "" = the scene task's two hands
   std::array<std::string, 2> groups;  ///< "" = the scene's group for each hand

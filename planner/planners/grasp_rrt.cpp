@@ -30,9 +30,10 @@ struct FoundGrasp {
 }  // namespace
 
 struct GraspRrt::Impl {
-  Impl(std::shared_ptr<const Scene> scene, const GraspRrtOptions& o, std::uint64_t seed)
+  Impl(std::shared_ptr<const Scene> scene, const GraspRrtOptions& o, std::uint64_t seed, GraspAcceptance acceptance)
       : scene_(std::move(scene)),
         o_(o),
+        acceptance_(std::move(acceptance)),
         hand_(scene_->robot->requireHand(o.hand.empty() ? scene_->task.hands.front() : o.hand, "hand")),
         group_(o.group.empty() ? scene_->groupForHand(hand_.name) : scene_->robot->requireGroup(o.group, "group")),
         preshape_(requirePreshape(hand_, o.preshape, "preshape")),
@@ -139,24 +140,14 @@ struct GraspRrt::Impl {
     const int contacts = static_cast<int>(g.closing.contacts.size());
     stats_.extra["contacts_total"] += contacts;
     if (contacts >= o_.evaluation.min_contacts) stats_.extra["scores_with_enough_contacts"] += 1;
-    if (o_.accept_by_contacts) {
-      // The wrench space is the pair's business: count the contacts only.
-      g.score.contacts = contacts;
-      g.score.accepted = contacts >= o_.evaluation.min_contacts && (!o_.check_solution_path || pathPassesSolutionCheck(node));
-      if (!g.score.accepted) return false;
-      stats_.extra["accepted_grasps"] += 1;
-      last_accepted_ = g;
-      if (best_.node < 0) best_ = g;
-      return true;
-    }
-    g.score = evaluator_.score(hand_, g.closing.q, g.closing.contacts);
-    if (!g.score.candidate) return false;
-    if (g.score.accepted && o_.check_solution_path && !pathPassesSolutionCheck(node)) g.score.accepted = false;
-    stats_.extra[lift() ? "lift_candidate_grasps" : "force_closure_grasps"] += 1;
+    g.score = acceptance_({g.closing, [&] { return evaluator_.score(hand_, g.closing.q, g.closing.contacts); },
+                           [&] { return pathPassesSolutionCheck(node); }});
+    if (g.score.candidate) stats_.extra[lift() ? "lift_candidate_grasps" : "force_closure_grasps"] += 1;
     if (g.score.accepted) {
       stats_.extra["accepted_grasps"] += 1;
       last_accepted_ = g;
     }
+    if (!g.score.candidate) return g.score.accepted;
     const bool better = best_.node < 0 || (g.score.accepted && !best_.score.accepted) ||
                         (g.score.accepted == best_.score.accepted && rank(g.score) > rank(best_.score));
     if (better) {
@@ -276,6 +267,7 @@ struct GraspRrt::Impl {
 
   std::shared_ptr<const Scene> scene_;
   GraspRrtOptions o_;
+  GraspAcceptance acceptance_;
   const HandSpec& hand_;
   JointGroup group_;
   int preshape_;
@@ -295,8 +287,16 @@ struct GraspRrt::Impl {
   PlanSearch search_;
 };
 
-GraspRrt::GraspRrt(std::shared_ptr<const Scene> scene, const GraspRrtOptions& options, std::uint64_t seed)
-    : impl_(std::make_unique<Impl>(std::move(scene), options, seed)) {}
+GraspScore acceptEvaluatedGraspOnACheckedPath(const GraspUnderTest& grasp) {
+  GraspScore score = grasp.evaluate();
+  if (!score.candidate) score.accepted = false;
+  if (score.accepted && !grasp.tree_path_passes()) score.accepted = false;
+  return score;
+}
+
+GraspRrt::GraspRrt(std::shared_ptr<const Scene> scene, const GraspRrtOptions& options, std::uint64_t seed,
+                   GraspAcceptance acceptance)
+    : impl_(std::make_unique<Impl>(std::move(scene), options, seed, std::move(acceptance))) {}
 GraspRrt::~GraspRrt() = default;
 bool GraspRrt::step() { return impl_->step(); }
 GraspingTrajectory GraspRrt::acceptedTrajectory() { return impl_->acceptedTrajectory(); }

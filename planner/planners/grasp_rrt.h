@@ -12,13 +12,15 @@
 //
 // planGraspRrt runs the whole search. The GraspRrt class exposes it one iteration at a time,
 // for planners that drive several searches (the bimanual planner runs one per hand, keeps
-// them searching and collects every accepted grasping trajectory as it is found).
+// them searching and collects every accepted grasping trajectory as it is found). What
+// "accepted" means is the search's GraspAcceptance: Grasp-RRT's own, or the one its driver gives.
 //
 // No grasp set and no IK solver: the only robot-specific inputs are the URDF and the hand
 // description. Deterministic for a given seed when stopped by the iteration budget.
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -45,21 +47,16 @@ struct GraspRrtOptions {
   /// termination.timeout_s) and return the best one.
   double anytime_s = 0.0;
   double edge_resolution_m = 0.01;   ///< no robot point moves more than this between edge checks (validate: 2 mm)
-  /// The solution's edges are checked again at this finer resolution (validate's): a grasp whose
-  /// tree path fails is not accepted, and pruning keeps only shortcuts that pass it. Near the
-  /// object a hand passes millimetres from it, closer than the search resolution can tell.
+  /// The solution's edges are checked again at this finer resolution (validate's): Grasp-RRT's
+  /// acceptance refuses a grasp whose tree path fails, and pruning keeps only shortcuts that pass
+  /// it. Near the object a hand passes millimetres from it, closer than the search resolution
+  /// can tell.
   double solution_resolution_m = 0.002;
-  /// false: accept a grasp without that check (the bimanual planner checks only the trajectories
-  /// that pair up; acceptedTrajectory() then may fail it).
-  bool check_solution_path = true;
   double extend_step = 0.1;          ///< rad: spacing of intermediate tree nodes on an extension
   double max_extend = 1.0;           ///< rad: longest extension toward one sample
   double sphere_radius = 0.6;        ///< m: nodes whose GCP lies within this of the object join the ApproachSphere
   int sphere_subdivisions = 2;       ///< 20 * 4^2 = 320 faces
   bool record_search = false;        ///< keep tree and approach edges in the plan (for pictures)
-  /// Accept a grasp when it has at least evaluation.min_contacts contacts on the object, without
-  /// its wrench space (the bimanual planner's sides: force closure is judged on the pair).
-  bool accept_by_contacts = false;
   ApproachOptions approach;
   HandClosingOptions closing;
   GraspEvaluationOptions evaluation;
@@ -82,9 +79,30 @@ struct GraspingTrajectory {
   std::vector<Eigen::VectorXd> path, pruned_path;  ///< pruned_path empty until someone prunes it
   std::uint64_t prune_seed = 0;  ///< for pruning it later with the same result on every run
   HandClosingResult closing;  ///< full configuration with the fingers closed, and the contacts
-  GraspScore score;           ///< contacts only (force_closure false, ε 0) under accept_by_contacts
+  GraspScore score;           ///< as the search's acceptance gave it
   double found_at_s = 0.0;    ///< since the search's first iteration
 };
+
+/// What an acceptance may ask about the grasp at the end of an approach (the hand closed there).
+/// Both questions cost more than a search step, so an acceptance asks them only as far as its
+/// verdict needs.
+struct GraspUnderTest {
+  const HandClosingResult& closing;
+  /// The search's evaluation of the closed hand (GraspRrtOptions::evaluation: force closure and
+  /// ϱ, or the lift criterion).
+  std::function<GraspScore()> evaluate;
+  /// The tree path to the grasp passes the check at GraspRrtOptions::solution_resolution_m.
+  std::function<bool()> tree_path_passes;
+};
+
+/// How a search judges a grasp: the score whose `accepted` decides (it ends planGraspRrt, or
+/// makes the grasp the search's acceptedTrajectory()) and whose `candidate` grasps are ranked
+/// for the best one (the anytime search, stats.quality_over_time).
+using GraspAcceptance = std::function<GraspScore(const GraspUnderTest&)>;
+
+/// Grasp-RRT's own acceptance (Alg. 1): the evaluation's verdict, for a grasp whose tree path
+/// passes the solution check.
+GraspScore acceptEvaluatedGraspOnACheckedPath(const GraspUnderTest& grasp);
 
 /// One Grasp-RRT search, advanced by step(). Owns its collision world and random generator, so
 /// that searches on different threads share nothing mutable (the Scene is read-only; the
@@ -92,7 +110,10 @@ struct GraspingTrajectory {
 class GraspRrt {
  public:
   /// Throws Error for bad options (unknown hand, group, preshape) or an invalid start.
-  GraspRrt(std::shared_ptr<const Scene> scene, const GraspRrtOptions& options, std::uint64_t seed);
+  /// `acceptance` judges the grasps the search finds (Grasp-RRT's own by default; the bimanual
+  /// planner passes its sides' rule, whose force closure is judged on the pair).
+  GraspRrt(std::shared_ptr<const Scene> scene, const GraspRrtOptions& options, std::uint64_t seed,
+           GraspAcceptance acceptance = acceptEvaluatedGraspOnACheckedPath);
   ~GraspRrt();
   GraspRrt(const GraspRrt&) = delete;
   GraspRrt& operator=(const GraspRrt&) = delete;
