@@ -32,6 +32,7 @@ add_library(graspsim_planner SHARED
   motion/simultaneous_motion.cpp
   planners/grasp_rrt.cpp
   planners/plan_request.cpp
+  planners/plan_record.cpp
   planners/bimanual_grasp_rrt.cpp
   motion/ik.cpp
   motion/rrt_connect.cpp

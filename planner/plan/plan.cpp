@@ -234,6 +234,11 @@ std::string graspDifference(const PlanGrasp& a, const PlanGrasp& b) {
 
 }  // namespace
 
+void setSingleArm(Plan& plan, PlanArm arm) {
+  plan.grasp = arm.grasp;
+  plan.arms = {std::move(arm)};
+}
+
 void checkGraspCopies(const Plan& plan, const std::string& where) {
   if (plan.arms.size() == 1) {
     const std::string d = graspDifference(plan.grasp, plan.arms[0].grasp);

@@ -102,6 +102,10 @@ const std::vector<PlanContact>& plannedContacts(const Plan& plan, std::size_t i)
 /// Every planned contact of the plan: the combined grasp's, else the arms' in arm order.
 std::vector<PlanContact> allPlannedContacts(const Plan& plan);
 
+/// Makes `arm` the plan's only arm, its grasp also the plan's (the copy the rule above asks for):
+/// how single-arm planners fill a plan.
+void setSingleArm(Plan& plan, PlanArm arm);
+
 /// Throws Error naming `where` and the field when the plan's grasp copies disagree (the rule
 /// above): a single-arm plan whose `grasp` differs from arms[0].grasp, a bimanual plan whose
 /// combined grasp does not hold an arm's finger values or contacts.

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "planners/plan_record.h"
 
 namespace graspsim {
 
@@ -133,25 +134,17 @@ Plan BaselineContext::buildPlan(const std::string& planner, const GraspGoal* goa
   arm.hand = hand.name;
   arm.group = group.name;
   const RobotModel& m = scene->robot->model;
-  for (int j : group.joints) arm.joint_names.push_back(m.joints[j].name);
+  arm.joint_names = jointNames(m, group);
   if (goal && goal->grasp >= 0 && !path.empty()) {
     plan.status = "success";
     arm.path = path;
     arm.pruned_path = pruned_path;
-    PlanGrasp& g = arm.grasp;
-    g.hand = hand.name;
-    g.preshape = hand.preshapes[preshape].name;
-    for (int qi : hand.fingerQIndices()) g.hand_joint_values[m.joints[m.q_joints[qi]].name] = goal->closing.q[qi];
-    for (const auto& c : goal->closing.contacts) g.contacts.push_back({c.p_W, c.n_W, m.links[c.link].name});
-    g.epsilon = goal->score.epsilon;
-    g.quality = goal->score.quality;
-    g.force_closure = goal->score.force_closure;
+    arm.grasp = recordGrasp(m, hand, hand.preshapes[preshape].name, goal->closing, goal->score);
   } else {
     plan.status = "timeout";
     arm.grasp.hand = hand.name;
   }
-  plan.grasp = arm.grasp;
-  plan.arms.push_back(arm);
+  setSingleArm(plan, std::move(arm));
   stats.total_time_s = clock.elapsedSeconds();
   stats.rrt_time_s = motion_s;
   stats.collision_checks = world.checkCount();

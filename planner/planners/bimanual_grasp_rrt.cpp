@@ -16,6 +16,7 @@
 #include "motion/motion_validator.h"
 #include "motion/path_pruning.h"
 #include "motion/simultaneous_motion.h"
+#include "planners/plan_record.h"
 
 namespace graspsim {
 
@@ -195,20 +196,6 @@ class PairFinder {
   std::map<std::string, double> extra_;
 };
 
-PlanGrasp handGrasp(const Scene& scene, const GraspRrt& side, const HandClosingResult& closing,
-                    const GraspScore& score) {
-  const RobotModel& m = scene.robot->model;
-  PlanGrasp g;
-  g.hand = side.hand().name;
-  g.preshape = side.preshapeName();
-  for (int qi : side.hand().fingerQIndices()) g.hand_joint_values[m.joints[m.q_joints[qi]].name] = closing.q[qi];
-  for (const auto& c : closing.contacts) g.contacts.push_back({c.p_W, c.n_W, m.links[c.link].name});
-  g.epsilon = score.epsilon;
-  g.quality = score.quality;
-  g.force_closure = score.force_closure;
-  return g;
-}
-
 void sumStats(PlanStats& total, const PlanStats& s) {
   total.rrt_time_s += s.rrt_time_s;
   total.approach_time_s += s.approach_time_s;
@@ -354,11 +341,7 @@ Plan bimanualPlan(const Scene& scene, const BimanualGraspRrtOptions& o, const Bi
                   {"sphere_radius", so.sphere_radius}, {"approach_max_translation", so.approach.max_translation},
                   {"approach_max_rotation", so.approach.max_rotation}, {"closing_step", so.closing.step},
                   {"epsilon_ows", finder.evaluator().epsilonOws()}};
-  if (evaluation.criterion == GraspCriterion::kLift) {
-    const LiftCriterionOptions& l = evaluation.lift;
-    plan.options.insert({{"criterion_lift", 1.0}, {"lift_min_margin", l.min_margin}, {"lift_safety_factor", l.safety_factor},
-                         {"lift_friction_margin", l.friction_margin}, {"lift_tilt_deg", l.tilt_deg}});
-  }
+  if (evaluation.criterion == GraspCriterion::kLift) recordLiftOptions(evaluation.lift, plan.options);
   const RobotModel& m = scene.robot->model;
   plan.status = pair ? "success" : "timeout";
   plan.grasp.hand = "both";
@@ -367,14 +350,15 @@ Plan bimanualPlan(const Scene& scene, const BimanualGraspRrtOptions& o, const Bi
     PlanArm arm;
     arm.hand = s.hand().name;
     arm.group = s.group().name;
-    for (int j : s.group().joints) arm.joint_names.push_back(m.joints[j].name);
+    arm.joint_names = jointNames(m, s.group());
     arm.grasp.hand = s.hand().name;
     if (pair) {
       const StoredTrajectory& st = finder.stored(k, (*pair)[static_cast<std::size_t>(k)]);
       arm.path = st.trajectory.path;
       arm.pruned_path = st.trajectory.pruned_path;
       // The hand's own wrench-space figures, for the record.
-      arm.grasp = handGrasp(scene, s, st.trajectory.closing, finder.evaluator().score(st.trajectory.closing.contacts));
+      arm.grasp = recordGrasp(m, s.hand(), s.preshapeName(), st.trajectory.closing,
+                              finder.evaluator().score(st.trajectory.closing.contacts));
       plan.grasp.hand_joint_values.insert(arm.grasp.hand_joint_values.begin(), arm.grasp.hand_joint_values.end());
       plan.grasp.contacts.insert(plan.grasp.contacts.end(), arm.grasp.contacts.begin(), arm.grasp.contacts.end());
     }

@@ -10,6 +10,7 @@
 #include "grasp/approach_sphere.h"
 #include "motion/motion_validator.h"
 #include "motion/tree.h"
+#include "planners/plan_record.h"
 
 namespace graspsim {
 
@@ -219,28 +220,24 @@ struct GraspRrt::Impl {
                     {"sphere_faces", sphere_.faceCount()}, {"approach_max_translation", o_.approach.max_translation},
                     {"approach_max_rotation", o_.approach.max_rotation}, {"closing_step", o_.closing.step},
                     {"epsilon_ows", evaluator_.epsilonOws()}};
-    if (lift()) {
-      const LiftCriterionOptions& l = o_.evaluation.lift;
-      plan.options.insert({{"criterion_lift", 1.0}, {"lift_min_margin", l.min_margin}, {"lift_safety_factor", l.safety_factor},
-                           {"lift_friction_margin", l.friction_margin}, {"lift_tilt_deg", l.tilt_deg}});
-    }
+    if (lift()) recordLiftOptions(o_.evaluation.lift, plan.options);
     PlanArm arm;
     arm.hand = hand_.name;
     arm.group = group_.name;
-    for (int j : group_.joints) arm.joint_names.push_back(scene_->robot->model.joints[j].name);
+    arm.joint_names = jointNames(scene_->robot->model, group_);
     if (best_.node >= 0 && best_.score.accepted) {
       plan.status = "success";
       arm.path = tree_.pathTo(best_.node);
       const auto t_prune = Clock::now();
       arm.pruned_path = prune(arm.path);
       stats_.extra["pruning_time_s"] = seconds(t_prune, Clock::now());
-      arm.grasp = planGrasp(best_.closing, best_.score);
+      arm.grasp = recordGrasp(scene_->robot->model, hand_, hand_.preshapes[preshape_].name, best_.closing, best_.score);
+      arm.grasp.lift_margin = best_.score.lift_margin;
     } else {
       plan.status = "timeout";
       arm.grasp.hand = hand_.name;
     }
-    plan.grasp = arm.grasp;
-    plan.arms.push_back(arm);
+    setSingleArm(plan, std::move(arm));
     // The total includes the final pruning, as the baselines' motion planning includes theirs.
     plan.stats = stats();
     if (o_.record_search) {
@@ -249,20 +246,6 @@ struct GraspRrt::Impl {
       plan.search = search_;
     }
     return plan;
-  }
-
-  PlanGrasp planGrasp(const HandClosingResult& closing, const GraspScore& score) const {
-    const RobotModel& m = scene_->robot->model;
-    PlanGrasp g;
-    g.hand = hand_.name;
-    g.preshape = hand_.preshapes[preshape_].name;
-    for (int qi : hand_.fingerQIndices()) g.hand_joint_values[m.joints[m.q_joints[qi]].name] = closing.q[qi];
-    for (const auto& c : closing.contacts) g.contacts.push_back({c.p_W, c.n_W, m.links[c.link].name});
-    g.epsilon = score.epsilon;
-    g.quality = score.quality;
-    g.force_closure = score.force_closure;
-    g.lift_margin = score.lift_margin;
-    return g;
   }
 
   std::shared_ptr<const Scene> scene_;
