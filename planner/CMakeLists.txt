@@ -33,6 +33,7 @@ add_library(graspsim_planner SHARED
   planners/grasp_rrt.cpp
   planners/plan_request.cpp
   planners/plan_record.cpp
+  planners/planning_arm.cpp
   planners/bimanual_grasp_rrt.cpp
   motion/ik.cpp
   motion/rrt_connect.cpp

@@ -5,6 +5,7 @@
 
 #include "core/error.h"
 #include "planners/plan_record.h"
+#include "planners/planning_arm.h"
 
 namespace graspsim {
 
@@ -27,8 +28,8 @@ const BaselineOptions& validated(const BaselineOptions& o) {
 BaselineContext::BaselineContext(std::shared_ptr<const Scene> s, const BaselineOptions& options, std::uint64_t seed_)
     : scene(std::move(s)),
       o(validated(options)),
-      hand(scene->robot->requireHand(o.hand.empty() ? scene->task.hands.front() : o.hand, "hand")),
-      group(o.group.empty() ? scene->groupForHand(hand.name) : scene->robot->requireGroup(o.group, "group")),
+      hand(planningHand(*scene, o.hand)),
+      group(planningGroup(*scene, hand, o.group)),
       preshape(requirePreshape(hand, o.preshape, "preshape")),
       world(scene),
       seed(seed_),
@@ -40,10 +41,7 @@ BaselineContext::BaselineContext(std::shared_ptr<const Scene> s, const BaselineO
                 "the map is for group '" + o.reachability->group() + "', the query plans '" + group.name + "'");
   if (o.reachability && o.reachability->frame() != scene->robot->model.frames[hand.gcp_frame].name)
     throw Error("reachability", "the map is for frame '" + o.reachability->frame() + "', not the hand's GCP");
-  Eigen::VectorXd q0 = scene->q_start;
-  applyPreshape(hand, preshape, q0);
-  const CollisionReport start = world.check(q0);
-  if (!start.valid) throw Error(scene->source, "start configuration is invalid: " + start.describe());
+  const Eigen::VectorXd q0 = validStart(world, *scene, hand, preshape);
   validator = std::make_unique<MotionValidator>(world, group, q0, o.edge_resolution_m);
   solution_validator = std::make_unique<MotionValidator>(world, group, q0, o.solution_resolution_m);
   q_start = group.gather(q0);

@@ -11,6 +11,7 @@
 #include "motion/motion_validator.h"
 #include "motion/tree.h"
 #include "planners/plan_record.h"
+#include "planners/planning_arm.h"
 
 namespace graspsim {
 
@@ -35,19 +36,15 @@ struct GraspRrt::Impl {
       : scene_(std::move(scene)),
         o_(o),
         acceptance_(std::move(acceptance)),
-        hand_(scene_->robot->requireHand(o.hand.empty() ? scene_->task.hands.front() : o.hand, "hand")),
-        group_(o.group.empty() ? scene_->groupForHand(hand_.name) : scene_->robot->requireGroup(o.group, "group")),
+        hand_(planningHand(*scene_, o.hand)),
+        group_(planningGroup(*scene_, hand_, o.group)),
         preshape_(requirePreshape(hand_, o.preshape, "preshape")),
         world_(scene_),
         rng_(seed),
         tree_(group_.size()),
         sphere_(scene_->object.X_WO * scene_->object.com_O, o.sphere_radius, o.sphere_subdivisions),
         evaluator_(*scene_, o.evaluation, sharedOwsCache()) {
-    // Start: the scene's start with the hand in its preshape.
-    q0_ = scene_->q_start;
-    applyPreshape(hand_, preshape_, q0_);
-    const CollisionReport start = world_.check(q0_);
-    if (!start.valid) throw Error(scene_->source, "start configuration is invalid: " + start.describe());
+    q0_ = validStart(world_, *scene_, hand_, preshape_);
     validator_ = std::make_unique<MotionValidator>(world_, group_, q0_, o.edge_resolution_m);
     solution_validator_ = std::make_unique<MotionValidator>(world_, group_, q0_, o.solution_resolution_m);
     lower_ = group_.gather(scene_->robot->model.samplingLower(q0_));
