@@ -3,6 +3,7 @@ add_library(graspsim_planner SHARED
   core/yaml_reader.cpp
   core/text_file.cpp
   core/arguments.cpp
+  core/termination.cpp
   geometry/mesh.cpp
   geometry/shape.cpp
   robot/robot_model.cpp
@@ -31,6 +32,8 @@ add_library(graspsim_planner SHARED
   motion/simultaneous_motion.cpp
   planners/grasp_rrt.cpp
   planners/plan_request.cpp
+  planners/plan_record.cpp
+  planners/planning_arm.cpp
   planners/bimanual_grasp_rrt.cpp
   motion/ik.cpp
   motion/rrt_connect.cpp

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "collision/collision_world.h"
+#include "core/arguments.h"
 #include "core/error.h"
 #include "core/text_file.h"
 #include "core/math.h"
@@ -22,7 +23,7 @@ using nlohmann::json;
 /// The free hand at one GCP pose: moves the floating links there and tests them.
 class FreeHand {
  public:
-  FreeHand(CollisionWorld& world, const HandSpec& hand, const Eigen::VectorXd& q_full) : world_(world), q_full_(q_full) {
+  FreeHand(CollisionWorld& world, const HandSpec& hand, const Eigen::VectorXd& q_full) : world_(world) {
     const RobotModel& m = world.model();
     links_ = handSubtreeLinks(m, hand);
     for (int l : links_)
@@ -36,10 +37,9 @@ class FreeHand {
   }
   ~FreeHand() { world_.clearFloatingLinks(); }
 
-  /// Puts the GCP at X_WG; true if any hand link touches the object or an obstacle.
+  /// Puts the GCP at X_WG; true if any hand link touches the object or an obstacle. The world
+  /// stays at q_full (closeHand restores it), so the approach always tests the open hand.
   bool collidesAt(const Eigen::Isometry3d& X_WG) {
-    // closeHand leaves the world at the closed fingers: the approach tests the open hand.
-    if (world_.configuration() != q_full_) world_.setConfiguration(q_full_);
     world_.setFloatingLinks(links_, X_WG * X_GW0_);
     for (int l : geometric_)
       if (world_.linkHitsObject(l) || world_.linkHitsEnvironment(l)) return true;
@@ -48,7 +48,6 @@ class FreeHand {
 
  private:
   CollisionWorld& world_;
-  Eigen::VectorXd q_full_;
   std::vector<int> links_, geometric_;
   Eigen::Isometry3d X_GW0_;
 };
@@ -66,11 +65,18 @@ std::vector<int> handSubtreeLinks(const RobotModel& model, const HandSpec& hand)
   return out;
 }
 
+void GraspPlannerOptions::validate() const {
+  if (count < 1) throw Error("count", "must be at least 1");
+  if (max_trials < 0) throw Error("max_trials", "must be >= 0 (0: 200 per grasp wanted)");
+  requireSeconds("timeout_s", timeout_s, kMaxPlanningSeconds);
+  if (!(evaluation.min_quality >= 0.0)) throw Error("evaluation.min_quality", "must be >= 0");
+}
+
 GraspSet planGrasps(std::shared_ptr<const Scene> scene, const GraspPlannerOptions& o, std::uint64_t seed) {
   const auto t0 = Clock::now();
-  if (o.count < 1) throw Error("--count", "must be at least 1");
-  const HandSpec& hand = scene->robot->requireHand(o.hand.empty() ? scene->task.hands.front() : o.hand, "--hand");
-  const int preshape = requirePreshape(hand, o.preshape, "--preshape");
+  o.validate();
+  const HandSpec& hand = scene->robot->requireHand(o.hand.empty() ? scene->task.hands.front() : o.hand, "hand");
+  const int preshape = requirePreshape(hand, o.preshape, "preshape");
   const RobotModel& m = scene->robot->model;
   CollisionWorld world(scene);
   const GraspEvaluator evaluator(*scene, o.evaluation, sharedOwsCache());

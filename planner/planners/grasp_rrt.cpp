@@ -1,13 +1,17 @@
 #include "planners/grasp_rrt.h"
 
 #include <chrono>
+#include <cmath>
 #include <optional>
 
 #include "collision/collision_world.h"
+#include "core/arguments.h"
 #include "core/error.h"
 #include "grasp/approach_sphere.h"
 #include "motion/motion_validator.h"
 #include "motion/tree.h"
+#include "planners/plan_record.h"
+#include "planners/planning_arm.h"
 
 namespace graspsim {
 
@@ -28,24 +32,21 @@ struct FoundGrasp {
 }  // namespace
 
 struct GraspRrt::Impl {
-  Impl(std::shared_ptr<const Scene> scene, const GraspRrtOptions& o, std::uint64_t seed)
+  Impl(std::shared_ptr<const Scene> scene, const GraspRrtOptions& o, std::uint64_t seed, GraspAcceptance acceptance)
       : scene_(std::move(scene)),
         o_(o),
-        hand_(scene_->robot->requireHand(o.hand.empty() ? scene_->task.hands.front() : o.hand, "--hand")),
-        group_(o.group.empty() ? scene_->groupForHand(hand_.name) : scene_->robot->requireGroup(o.group, "--group")),
-        preshape_(requirePreshape(hand_, o.preshape, "--preshape")),
+        acceptance_(std::move(acceptance)),
+        hand_(planningHand(*scene_, o.hand)),
+        group_(planningGroup(*scene_, hand_, o.group)),
+        preshape_(requirePreshape(hand_, o.preshape, "preshape")),
         world_(scene_),
         rng_(seed),
         tree_(group_.size()),
         sphere_(scene_->object.X_WO * scene_->object.com_O, o.sphere_radius, o.sphere_subdivisions),
         evaluator_(*scene_, o.evaluation, sharedOwsCache()) {
-    // Start: the scene's start with the hand in its preshape.
-    q0_ = scene_->q_start;
-    applyPreshape(hand_, preshape_, q0_);
-    const CollisionReport start = world_.check(q0_);
-    if (!start.valid) throw Error(scene_->source, "start configuration is invalid: " + start.describe());
-    validator_ = std::make_unique<MotionValidator>(world_, group_, o.edge_resolution_m);
-    solution_validator_ = std::make_unique<MotionValidator>(world_, group_, o.solution_resolution_m);
+    q0_ = validStart(world_, *scene_, hand_, preshape_);
+    validator_ = std::make_unique<MotionValidator>(world_, group_, q0_, o.edge_resolution_m);
+    solution_validator_ = std::make_unique<MotionValidator>(world_, group_, q0_, o.solution_resolution_m);
     lower_ = group_.gather(scene_->robot->model.samplingLower(q0_));
     upper_ = group_.gather(scene_->robot->model.samplingUpper(q0_));
     addNode(group_.gather(q0_), -1, false);
@@ -137,24 +138,14 @@ struct GraspRrt::Impl {
     const int contacts = static_cast<int>(g.closing.contacts.size());
     stats_.extra["contacts_total"] += contacts;
     if (contacts >= o_.evaluation.min_contacts) stats_.extra["scores_with_enough_contacts"] += 1;
-    if (o_.accept_by_contacts) {
-      // The wrench space is the pair's business: count the contacts only.
-      g.score.contacts = contacts;
-      g.score.accepted = contacts >= o_.evaluation.min_contacts && (!o_.check_solution_path || pathPassesSolutionCheck(node));
-      if (!g.score.accepted) return false;
-      stats_.extra["accepted_grasps"] += 1;
-      last_accepted_ = g;
-      if (best_.node < 0) best_ = g;
-      return true;
-    }
-    g.score = evaluator_.score(hand_, g.closing.q, g.closing.contacts);
-    if (!g.score.candidate) return false;
-    if (g.score.accepted && o_.check_solution_path && !pathPassesSolutionCheck(node)) g.score.accepted = false;
-    stats_.extra[lift() ? "lift_candidate_grasps" : "force_closure_grasps"] += 1;
+    g.score = acceptance_({g.closing, [&] { return evaluator_.score(hand_, g.closing.q, g.closing.contacts); },
+                           [&] { return pathPassesSolutionCheck(node); }});
+    if (g.score.candidate) stats_.extra[lift() ? "lift_candidate_grasps" : "force_closure_grasps"] += 1;
     if (g.score.accepted) {
       stats_.extra["accepted_grasps"] += 1;
       last_accepted_ = g;
     }
+    if (!g.score.candidate) return g.score.accepted;
     const bool better = best_.node < 0 || (g.score.accepted && !best_.score.accepted) ||
                         (g.score.accepted == best_.score.accepted && rank(g.score) > rank(best_.score));
     if (better) {
@@ -217,8 +208,8 @@ struct GraspRrt::Impl {
     Plan plan;
     plan.scene = scene_->source;
     plan.planner = "grasp-rrt";
-    plan.options = {{"grasp_probability", o_.grasp_probability}, {"timeout_s", o_.timeout_s},
-                    {"max_iterations", static_cast<double>(o_.max_iterations)}, {"anytime_s", o_.anytime_s},
+    plan.options = {{"grasp_probability", o_.grasp_probability}, {"timeout_s", o_.termination.timeout_s},
+                    {"max_iterations", static_cast<double>(o_.termination.max_iterations)}, {"anytime_s", o_.anytime_s},
                     {"min_quality", o_.evaluation.min_quality}, {"min_contacts", o_.evaluation.min_contacts},
                     {"cone_sides", o_.evaluation.cone_sides}, {"edge_resolution_m", o_.edge_resolution_m},
                     {"solution_resolution_m", o_.solution_resolution_m},
@@ -226,28 +217,24 @@ struct GraspRrt::Impl {
                     {"sphere_faces", sphere_.faceCount()}, {"approach_max_translation", o_.approach.max_translation},
                     {"approach_max_rotation", o_.approach.max_rotation}, {"closing_step", o_.closing.step},
                     {"epsilon_ows", evaluator_.epsilonOws()}};
-    if (lift()) {
-      const LiftCriterionOptions& l = o_.evaluation.lift;
-      plan.options.insert({{"criterion_lift", 1.0}, {"lift_min_margin", l.min_margin}, {"lift_safety_factor", l.safety_factor},
-                           {"lift_friction_margin", l.friction_margin}, {"lift_tilt_deg", l.tilt_deg}});
-    }
+    if (lift()) recordLiftOptions(o_.evaluation.lift, plan.options);
     PlanArm arm;
     arm.hand = hand_.name;
     arm.group = group_.name;
-    for (int j : group_.joints) arm.joint_names.push_back(scene_->robot->model.joints[j].name);
+    arm.joint_names = jointNames(scene_->robot->model, group_);
     if (best_.node >= 0 && best_.score.accepted) {
       plan.status = "success";
       arm.path = tree_.pathTo(best_.node);
       const auto t_prune = Clock::now();
       arm.pruned_path = prune(arm.path);
       stats_.extra["pruning_time_s"] = seconds(t_prune, Clock::now());
-      arm.grasp = planGrasp(best_.closing, best_.score);
+      arm.grasp = recordGrasp(scene_->robot->model, hand_, hand_.preshapes[preshape_].name, best_.closing, best_.score);
+      arm.grasp.lift_margin = best_.score.lift_margin;
     } else {
       plan.status = "timeout";
       arm.grasp.hand = hand_.name;
     }
-    plan.grasp = arm.grasp;
-    plan.arms.push_back(arm);
+    setSingleArm(plan, std::move(arm));
     // The total includes the final pruning, as the baselines' motion planning includes theirs.
     plan.stats = stats();
     if (o_.record_search) {
@@ -258,22 +245,9 @@ struct GraspRrt::Impl {
     return plan;
   }
 
-  PlanGrasp planGrasp(const HandClosingResult& closing, const GraspScore& score) const {
-    const RobotModel& m = scene_->robot->model;
-    PlanGrasp g;
-    g.hand = hand_.name;
-    g.preshape = hand_.preshapes[preshape_].name;
-    for (int qi : hand_.fingerQIndices()) g.hand_joint_values[m.joints[m.q_joints[qi]].name] = closing.q[qi];
-    for (const auto& c : closing.contacts) g.contacts.push_back({c.p_W, c.n_W, m.links[c.link].name});
-    g.epsilon = score.epsilon;
-    g.quality = score.quality;
-    g.force_closure = score.force_closure;
-    g.lift_margin = score.lift_margin;
-    return g;
-  }
-
   std::shared_ptr<const Scene> scene_;
   GraspRrtOptions o_;
+  GraspAcceptance acceptance_;
   const HandSpec& hand_;
   JointGroup group_;
   int preshape_;
@@ -293,8 +267,16 @@ struct GraspRrt::Impl {
   PlanSearch search_;
 };
 
-GraspRrt::GraspRrt(std::shared_ptr<const Scene> scene, const GraspRrtOptions& options, std::uint64_t seed)
-    : impl_(std::make_unique<Impl>(std::move(scene), options, seed)) {}
+GraspScore acceptEvaluatedGraspOnACheckedPath(const GraspUnderTest& grasp) {
+  GraspScore score = grasp.evaluate();
+  if (!score.candidate) score.accepted = false;
+  if (score.accepted && !grasp.tree_path_passes()) score.accepted = false;
+  return score;
+}
+
+GraspRrt::GraspRrt(std::shared_ptr<const Scene> scene, const GraspRrtOptions& options, std::uint64_t seed,
+                   GraspAcceptance acceptance)
+    : impl_(std::make_unique<Impl>(std::move(scene), options, seed, std::move(acceptance))) {}
 GraspRrt::~GraspRrt() = default;
 bool GraspRrt::step() { return impl_->step(); }
 GraspingTrajectory GraspRrt::acceptedTrajectory() { return impl_->acceptedTrajectory(); }
@@ -306,13 +288,29 @@ const std::string& GraspRrt::preshapeName() const { return impl_->hand_.preshape
 const Eigen::VectorXd& GraspRrt::startConfiguration() const { return impl_->q0_; }
 PlanStats GraspRrt::stats() const { return impl_->stats(); }
 
+Termination GraspRrtOptions::searchTermination() const {
+  Termination t = termination;
+  if (anytime_s > 0.0) t.timeout_s = anytime_s;
+  return t;
+}
+
+void GraspRrtOptions::validate() const {
+  requireSeconds("anytime_s", anytime_s, kMaxPlanningSeconds);
+  searchTermination().validate();
+  if (!(evaluation.min_quality >= 0.0) || !std::isfinite(evaluation.min_quality))
+    throw Error("evaluation.min_quality", "must be a finite number >= 0");
+  if (!(grasp_probability > 0.0 && grasp_probability <= 1.0)) throw Error("grasp_probability", "must lie in (0, 1]");
+  if (evaluation.min_contacts < 2) throw Error("evaluation.min_contacts", "must be at least 2");
+  requireInRange("edge_resolution_m", edge_resolution_m, 1e-4, 1.0);
+  requireInRange("solution_resolution_m", solution_resolution_m, 1e-4, 1.0);
+}
+
 Plan planGraspRrt(std::shared_ptr<const Scene> scene, const GraspRrtOptions& options, std::uint64_t seed) {
+  options.validate();
   GraspRrt search(std::move(scene), options, seed);
   const bool anytime = options.anytime_s > 0.0;
-  const double budget = anytime ? options.anytime_s : options.timeout_s;
-  const auto t0 = Clock::now();
-  while (!(options.max_iterations > 0 && search.iterations() >= options.max_iterations) &&
-         !(budget > 0.0 && seconds(t0, Clock::now()) >= budget)) {
+  const TerminationClock clock(options.searchTermination());
+  while (!clock.exhausted(search.iterations())) {
     if (search.step() && !anytime) break;
   }
   Plan plan = search.plan();

@@ -90,7 +90,7 @@ TEST(Ik, ReachesRandomReachableTargets) {
   const auto scene = compareFree();
   const HandSpec& hand = scene->robot->requireHand("right", "t");
   CollisionWorld world(scene);
-  MotionValidator v(world, scene->groupForHand("right"), 0.01);
+  MotionValidator v(world, scene->groupForHand("right"), scene->q_start, 0.01);
   std::mt19937_64 rng(11);
   const IkOptions o;
   int solved = 0;
@@ -115,7 +115,7 @@ TEST(Ik, ReportsFailureOnUnreachableTargetsWithinItsBudget) {
   const auto scene = compareFree();
   const HandSpec& hand = scene->robot->requireHand("right", "t");
   CollisionWorld world(scene);
-  MotionValidator v(world, scene->groupForHand("right"), 0.01);
+  MotionValidator v(world, scene->groupForHand("right"), scene->q_start, 0.01);
   std::mt19937_64 rng(3);
   IkOptions o;
   o.max_attempts = 5;
@@ -133,19 +133,19 @@ TEST(RrtConnect, SolvesAFreeProblemWithValidEdges) {
   const auto scene = compareFree();
   CollisionWorld world(scene);
   const JointGroup& g = scene->groupForHand("right");
-  MotionValidator v(world, g, 0.01);
+  MotionValidator v(world, g, scene->q_start, 0.01);
   std::mt19937_64 rng(5);
   const Eigen::VectorXd start = g.gather(scene->q_start);
   const Eigen::VectorXd goal = randomValid(v, rng);
   RrtConnectOptions o;
-  o.timeout_s = 0.0;
-  o.max_iterations = 5000;
+  o.termination.timeout_s = 0.0;
+  o.termination.max_iterations = 5000;
   const RrtConnectResult r = planRrtConnect(v, start, goal, rng, o);
   ASSERT_TRUE(r.solved);
   ASSERT_GE(r.path.size(), 2u);
   EXPECT_EQ(r.path.front(), start);
   EXPECT_EQ(r.path.back(), goal);
-  MotionValidator fine(world, g, 0.002);
+  MotionValidator fine(world, g, scene->q_start, 0.002);
   for (std::size_t i = 1; i < r.path.size(); ++i) EXPECT_TRUE(fine.isEdgeValid(r.path[i - 1], r.path[i])) << i;
 }
 
@@ -155,7 +155,7 @@ TEST(RrtConnect, WithoutAGoalTreeItGrowsButNeverSolvesWithinItsBudget) {
   const auto scene = compareFree();
   CollisionWorld world(scene);
   const JointGroup& g = scene->groupForHand("right");
-  MotionValidator v(world, g, 0.01);
+  MotionValidator v(world, g, scene->q_start, 0.01);
   std::mt19937_64 rng(6);
   BiRrt rrt(v, g.gather(scene->q_start), {});
   for (int k = 0; k < 50; ++k) rrt.iterate(rng);  // no goal root: only the start tree grows
@@ -272,8 +272,8 @@ TEST(Reachability, MapsSampledPosesAndRoundTrips) {
 
 BaselineOptions baselineBudget() {
   BaselineOptions o;
-  o.timeout_s = 0.0;  // budgets decide: deterministic
-  o.max_iterations = 3000;
+  o.termination.timeout_s = 0.0;  // budgets decide: deterministic
+  o.termination.max_iterations = 3000;
   o.grasp_planner = fewGrasps(10);
   return o;
 }
@@ -317,8 +317,8 @@ TEST(StepwiseRrt, APathThatFailsTheSolutionCheckIsPlannedAgain) {
   // the planner plan again, so that every returned plan passes the contract's 2 mm check.
   // Several seeds, so that some of them meet such a path whatever the rounding of the day.
   BaselineOptions o;
-  o.timeout_s = 0.0;
-  o.max_iterations = 5000;
+  o.termination.timeout_s = 0.0;
+  o.termination.max_iterations = 5000;
   o.grasp_planner.count = 10;
   o.edge_resolution_m = 1.0;
   double failing = 0.0;
@@ -350,10 +350,10 @@ TEST(BaselinesContract, SameSeedSamePlan) {
 
 TEST(Baselines, RefuseAnUnboundedSearch) {
   BaselineOptions o;
-  o.timeout_s = 0.0;
-  o.max_iterations = 0;
-  EXPECT_NE(test::errorOf([&] { planIkRrt(compareFree(), o, 1); }).find("--timeout"), std::string::npos);
-  EXPECT_NE(test::errorOf([&] { planStepwiseRrt(compareFree(), o, 1); }).find("--timeout"), std::string::npos);
+  o.termination.timeout_s = 0.0;
+  o.termination.max_iterations = 0;
+  EXPECT_NE(test::errorOf([&] { planIkRrt(compareFree(), o, 1); }).find("termination"), std::string::npos);
+  EXPECT_NE(test::errorOf([&] { planStepwiseRrt(compareFree(), o, 1); }).find("termination"), std::string::npos);
 }
 
 TEST(Baselines, ReachabilityMapMustMatchTheGroup) {
@@ -366,7 +366,7 @@ TEST(Baselines, ReachabilityMapMustMatchTheGroup) {
                              hand.approach_G, scene->q_start, ro, 1));
   BaselineOptions o = baselineBudget();
   o.reachability = map;
-  EXPECT_NE(test::errorOf([&] { planStepwiseRrt(scene, o, 1); }).find("--reachability"), std::string::npos);
+  EXPECT_NE(test::errorOf([&] { planStepwiseRrt(scene, o, 1); }).find("reachability: the map is for group"), std::string::npos);
 }
 
 }  // namespace
