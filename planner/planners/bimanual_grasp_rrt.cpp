@@ -100,8 +100,10 @@ class PairFinder {
   }
 
   /// Stores a new trajectory of `side` and pairs it with the other side's; returns the pair
-  /// (indices into stored(0), stored(1)) that passes, if one does.
-  std::optional<std::array<std::size_t, 2>> add(int side, GraspingTrajectory t) {
+  /// (indices into stored(0), stored(1)) that passes, if one does. Pairing stops when the
+  /// clock runs out: with hundreds of stored trajectories one call can otherwise outlast the
+  /// whole budget.
+  std::optional<std::array<std::size_t, 2>> add(int side, GraspingTrajectory t, const TerminationClock& clock) {
     const auto t_start = Clock::now();
     StoredTrajectory s{std::move(t), {}};
     s.grasp = evaluator_.scoreHand(sides_[static_cast<std::size_t>(side)]->hand(), s.trajectory.closing.q,
@@ -109,7 +111,7 @@ class PairFinder {
     stored_[side].push_back(std::move(s));
     std::optional<std::array<std::size_t, 2>> found;
     const int other = 1 - side;
-    for (std::size_t j = 0; j < stored_[other].size() && !found; ++j) {
+    for (std::size_t j = 0; j < stored_[other].size() && !found && !clock.outOfTime(); ++j) {
       if (stored_[other][j].path == StoredTrajectory::Path::kInvalid) continue;
       std::array<std::size_t, 2> pair;
       pair[side] = stored_[side].size() - 1;
@@ -271,11 +273,15 @@ class ThreadedSides {
 };
 
 /// Alg. 4's main loop: each new trajectory is paired with the other side's stored ones until a
-/// pair passes (indices into finder.stored) or the sides have no more.
+/// pair passes (indices into finder.stored), the sides have no more, or the clock runs out (the
+/// threaded sides' queue may still hold trajectories then: they are dropped, not paired late).
 template <class Source>
-std::optional<std::array<std::size_t, 2>> pairUp(Source& source, PairFinder& finder) {
-  while (auto item = source.next())
-    if (auto pair = finder.add(item->first, std::move(item->second))) return pair;
+std::optional<std::array<std::size_t, 2>> pairUp(Source& source, PairFinder& finder, const TerminationClock& clock) {
+  while (!clock.outOfTime()) {
+    auto item = source.next();
+    if (!item) break;
+    if (auto pair = finder.add(item->first, std::move(item->second), clock)) return pair;
+  }
   return std::nullopt;
 }
 
@@ -425,10 +431,10 @@ Plan planBimanualGraspRrt(std::shared_ptr<const Scene> scene, const BimanualGras
   std::optional<std::array<std::size_t, 2>> pair;
   if (o.deterministic) {
     InterleavedSides source(sides, clock);
-    pair = pairUp(source, finder);
+    pair = pairUp(source, finder, clock);
   } else {
     ThreadedSides source(sides, clock);
-    pair = pairUp(source, finder);
+    pair = pairUp(source, finder, clock);
   }  // threads joined: the searches are idle from here on
   return bimanualPlan(*scene, o, evaluation, seed, sides, finder, pair, clock.elapsedSeconds());
 }
