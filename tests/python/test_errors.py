@@ -22,6 +22,8 @@ def test_missing_and_malformed_scene(tmp_path):
     with pytest.raises(graspsim.Error) as e:
         graspsim.Scene.load(str(bad))
     assert "bad.yaml" in str(e.value) and "Elbow_L" in str(e.value)
+    # The file and the field as attributes, so a script need not parse the message.
+    assert e.value.where == str(bad) and "Elbow_L" in e.value.problem
     # The CLI says the same.
     r = cli("info", bad, check=False)
     assert r.returncode == 2 and str(e.value) in r.stderr
@@ -32,6 +34,9 @@ def test_bad_plan_json_names_file_and_field(cli_can_plan, tmp_path):
     j["arms"][0]["pruned_path"][1][0] = "x"
     with pytest.raises(graspsim.Error, match=r"my.json: arms\[0\]\.pruned_path\[1\]\[0\]: expected a number"):
         graspsim.Plan.from_json(json.dumps(j), "my.json")
+    with pytest.raises(graspsim.Error) as e:
+        graspsim.Plan.from_json(json.dumps(j), "my.json")
+    assert e.value.where == "my.json" and e.value.problem.startswith("arms[0].pruned_path[1][0]:")
     with pytest.raises(graspsim.Error, match="missing.json"):
         graspsim.Plan.load(str(tmp_path / "missing.json"))
     # The CLI says the same about the same file.
@@ -66,6 +71,11 @@ def test_bad_options(can, cli_can_plan):
         with pytest.raises(graspsim.Error) as e:
             call()
         assert message in str(e.value), (message, str(e.value))
+        assert str(e.value) == (f"{e.value.where}: {e.value.problem}" if e.value.where else e.value.problem)
+    # An option is named by the flag the CLI would take, as the message names it.
+    with pytest.raises(graspsim.Error) as e:
+        graspsim.plan(can, timeout=float("nan"))
+    assert e.value.where == "--timeout" and e.value.problem.startswith("must be a finite number of seconds")
 
 
 def test_a_plan_for_another_scene_is_bad_input(free, cli_can_plan):

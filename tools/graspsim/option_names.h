@@ -60,10 +60,10 @@ inline const std::map<std::string, std::string>& optionFlags() {
   return flags;
 }
 
-/// The message of `e` in the command line's words: the field it is about, and any field the
-/// text quotes in backticks, replaced by its flag. Errors about other things (files, the
-/// program's own arguments) are unchanged.
-inline std::string commandLineMessage(const Error& e) {
+/// `e` in the command line's words: the field it is about, and any field the text quotes in
+/// backticks, replaced by its flag. Errors about other things (files, the program's own
+/// arguments) are unchanged.
+inline Error commandLineError(const Error& e) {
   const auto& flags = optionFlags();
   std::string problem = e.problem();
   for (std::size_t a = problem.find('`'); a != std::string::npos; a = problem.find('`', a)) {
@@ -75,9 +75,11 @@ inline std::string commandLineMessage(const Error& e) {
     a += with.size();
   }
   const auto field = flags.find(e.where());
-  if (field == flags.end() && problem == e.problem()) return e.what();
-  const std::string& where = field == flags.end() ? e.where() : field->second;
-  return where.empty() ? problem : where + ": " + problem;
+  if (field == flags.end() && problem == e.problem()) return e;
+  return Error(field == flags.end() ? e.where() : field->second, problem);
 }
+
+/// The message of commandLineError(e).
+inline std::string commandLineMessage(const Error& e) { return commandLineError(e).what(); }
 
 }  // namespace graspsim::cli

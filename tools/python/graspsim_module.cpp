@@ -133,6 +133,18 @@ void recordPoses(const Scene& scene, const Plan& plan, SimulationResult& r) {
   }
 }
 
+/// Raises graspsim.Error with the message and, as attributes, `where` (the file, or the
+/// argument, the message names first; empty when it names none) and `problem` (the rest, which
+/// starts with the field when the file has fields), so that a script can tell which file failed
+/// without parsing the message.
+void raiseError(const py::exception<Error>& type, const std::string& message, const std::string& where,
+                const std::string& problem) {
+  py::object instance = py::reinterpret_borrow<py::object>(type.ptr())(message);
+  instance.attr("where") = where;
+  instance.attr("problem") = problem;
+  PyErr_SetObject(type.ptr(), instance.ptr());
+}
+
 }  // namespace
 
 PYBIND11_MODULE(_graspsim, m) {
@@ -143,9 +155,9 @@ PYBIND11_MODULE(_graspsim, m) {
     try {
       if (p) std::rethrow_exception(p);
     } catch (const Error& e) {
-      error(e.what());
+      raiseError(error, e.what(), e.where(), e.problem());
     } catch (const std::filesystem::filesystem_error& e) {
-      error((e.path1().string() + ": " + e.code().message()).c_str());
+      raiseError(error, e.path1().string() + ": " + e.code().message(), e.path1().string(), e.code().message());
     }
   });
 
@@ -391,7 +403,7 @@ PYBIND11_MODULE(_graspsim, m) {
         try {
           return planRequest(scene, r);
         } catch (const Error& e) {
-          throw Error(cli::commandLineMessage(e));  // the keyword arguments are the CLI's flags: the same words
+          throw cli::commandLineError(e);  // the keyword arguments are the CLI's flags: the same words
         }
       },
       py::arg("scene"), py::arg("planner"), py::arg("seed"), py::arg("timeout"), py::arg("iterations"), py::arg("criterion"),
@@ -572,7 +584,7 @@ PYBIND11_MODULE(_graspsim, m) {
         try {
           return contactQualityJson(contacts, o, where);
         } catch (const Error& e) {
-          throw Error(cli::commandLineMessage(e));  // as `graspsim quality` says it
+          throw cli::commandLineError(e);  // as `graspsim quality` says it
         }
       },
       py::arg("points"), py::arg("normals"), py::arg("tangents"), py::arg("mu"), py::arg("sides"), py::arg("com"),
