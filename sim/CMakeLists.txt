@@ -12,7 +12,8 @@ add_library(graspsim_sim SHARED
   dynamics/joint_motor.cpp
   dynamics/joint_space_inertia.cpp
   dynamics/simulation.cpp
-  dynamics/lift_test.cpp
+  dynamics/lift_frames.cpp
+  dynamics/lift_trial.cpp
   dynamics/motor_row_solver.cpp
   render/camera.cpp
   render/draw_list.cpp

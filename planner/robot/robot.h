@@ -24,7 +24,7 @@ struct FingerJoint {
   /// What the joint's motor presses with once its finger stalls on the object (N m for a
   /// revolute joint, N for a prismatic one): the joint's `grip_effort`, else its hand's; nullopt
   /// if the hand description gives neither. 0 < grip_effort <= the URDF effort limit. One grip
-  /// model for the lift test (sim/dynamics/lift_test.h) and the lift criterion
+  /// model for the lift test (sim/dynamics/lift_trial.h) and the lift criterion
   /// (grasp/lift_criterion.h), so that the planner predicts with the forces the simulator applies.
   std::optional<double> grip_effort;
 };

@@ -8,7 +8,7 @@
 #include <algorithm>
 #include <map>
 
-#include "dynamics/lift_test.h"
+#include "dynamics/lift_trial.h"
 #include "physics_util.h"
 
 namespace graspsim {

@@ -11,11 +11,13 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 
 #include "core/error.h"
-#include "dynamics/lift_test.h"
+#include "dynamics/lift_frames.h"
+#include "dynamics/lift_trial.h"
 #include "physics_util.h"
 
 namespace graspsim {
@@ -86,7 +88,7 @@ TEST(LiftTest, PlannedGraspHolds) {
   for (std::size_t i = 0; i < phases.size(); ++i) EXPECT_EQ(v.phases[i].first, phases[i]);
 }
 
-// The same bottle with the default, balanced squeeze (lift_test.h): the closing fingers move it
+// The same bottle with the default, balanced squeeze (lift_trial.h): the closing fingers move it
 // 1.4 mm instead of 21.7 mm, with a quarter of the saturated grip (26.5 N against 105 N, measured;
 // 16 N of friction at mu = 0.6 against the 2.9 N weight). It holds; early in the lift the bottle
 // settles upward in the hand by about 1 cm (rise 0.111 m for the hand's 0.100 m), where the
@@ -111,6 +113,29 @@ TEST(LiftTest, SamePlanSameVerdictAndPose) {
   EXPECT_EQ(again.held, heldRun().held);
   EXPECT_EQ(again.final_object_pose.matrix(), heldRun().final_object_pose.matrix());
   EXPECT_EQ(again.slip_m, heldRun().slip_m);
+}
+
+// The recorder sees the replay through the observer: a frame every interval of simulated time
+// from the first step to the last, phases in the trial's order, the last frame's object where
+// the verdict leaves it (the final pose is taken after the last step, so within one interval of
+// motion: the object is still in the hold), and an observer set before it still called each step.
+TEST(LiftTest, RecorderTakesFramesThroughTheObserver) {
+  LiftTestOptions o = shortHold();
+  o.squeeze = SqueezeMode::Saturated;
+  long steps = 0;
+  o.observer = [&](const Simulation&, const std::string&) { ++steps; };
+  LiftFrameRecorder recorder(*sprayBottle().scene, 0.1);
+  recorder.attach(o);
+  const LiftVerdict v = runLiftTest(*sprayBottle().scene, sprayBottle().plan, o);
+  const auto& frames = recorder.frames();
+  EXPECT_NEAR(static_cast<double>(steps), v.sim_time_s / o.sim.time_step, 1.0);
+  ASSERT_EQ(frames.size(), static_cast<std::size_t>(std::ceil(v.sim_time_s / 0.1 - 1e-6)));
+  for (std::size_t i = 1; i < frames.size(); ++i) EXPECT_NEAR(frames[i].t - frames[i - 1].t, 0.1, o.sim.time_step + 1e-9);
+  EXPECT_EQ(frames.front().phase, "approach");
+  EXPECT_EQ(frames.back().phase, "hold");
+  EXPECT_LT((frames.back().X_WO.translation() - v.final_object_pose.translation()).norm(), 1e-3);
+  EXPECT_EQ(frames.back().q.size(), sprayBottle().scene->robot->model.nq());
+  EXPECT_THROW(LiftFrameRecorder(*sprayBottle().scene, 0.0), Error);
 }
 
 // The hand never closes: the object stays on the table (rise ~0 against 0.1 m).
@@ -169,7 +194,7 @@ TEST(LiftTest, RobustnessTellsRobustFromMarginalGrasps) {
 }
 
 // The verdict's explanation, from the measured figures alone: each failure is told apart by the
-// first rule that applies (lift_test.h), faults before drops.
+// first rule that applies (lift_trial.h), faults before drops.
 TEST(LiftVerdictClassification, EachFailureByItsFirstRule) {
   const LiftTestOptions o;
   const double lift = 0.1;
@@ -229,7 +254,7 @@ TEST(LiftVerdictClassification, EachFailureByItsFirstRule) {
 // its open joint stop (J0 = J1 = 0, the preshape), and a stop opposes like a stiff finger —
 // measured: index 3.6 N, thumb 3.2 N, 2 * 0.6 * 3.4 N = 4.1 N of friction against the 3.1 N of
 // weight and lift, held. That case passed before only while the limp fingers swung through the
-// approach and the thumb happened to end away from the bottle (lift_test.cpp).
+// approach and the thumb happened to end away from the bottle (lift_trial.cpp).
 TEST(LiftTest, OneFingerDrops) {
   for (int finger : {0, 2}) {
     LiftTestOptions o = shortHold();
@@ -285,7 +310,7 @@ TEST(LiftTest, DrawerCupHookWithoutThumbDrops) { expectDrawerCupStays("kitchen_d
 TEST(LiftTest, DrawerCupRimGraspDrops) {
   const LiftVerdict v = expectDrawerCupStays("kitchen_drawer_cup.seed104.plan.json");
   EXPECT_LT(v.tracking_error_rad, 0.005);
-  // The object rested during most of the approach (lift_test.h) and woke before the hand arrived.
+  // The object rested during most of the approach (lift_trial.h) and woke before the hand arrived.
   EXPECT_GT(v.object_rest_s, 1.0);
   EXPECT_GE(v.hand_contacts, 3);
 }
@@ -306,7 +331,7 @@ TEST(LiftTest, DrawerCupPlannedGraspHolds) {
   LiftTestOptions open = shortHold();
   open.mutation = HandMutation::Open;
   EXPECT_FALSE(runLiftTest(*scene, plan, open, path).held);
-  // The balanced squeeze (lift_test.h) keeps the cup where the planner scored it.
+  // The balanced squeeze (lift_trial.h) keeps the cup where the planner scored it.
   EXPECT_EQ(v.squeeze, "balanced");
   EXPECT_LT(v.closing_displacement_m, 0.004);
   // The cup made 20x heavier (4 kg, 39 N): the balanced squeeze presses with ~74 N in all

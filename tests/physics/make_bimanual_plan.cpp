@@ -20,7 +20,7 @@
 #include <vector>
 
 #include "control/cartesian.h"
-#include "dynamics/lift_test.h"
+#include "dynamics/lift_trial.h"
 #include "grasp_fixture.h"
 #include "physics_util.h"
 

@@ -9,7 +9,7 @@
 
 #include <gtest/gtest.h>
 
-#include "dynamics/lift_test.h"
+#include "dynamics/lift_trial.h"
 #include "physics_util.h"
 
 namespace graspsim {

@@ -7,7 +7,7 @@
 #include <memory>
 
 #include "collision/collision_world.h"
-#include "dynamics/lift_test.h"
+#include "dynamics/lift_trial.h"
 #include "dynamics/simulation.h"
 #include "geometry/mesh.h"
 #include "grasp/bimanual_evaluation.h"

@@ -12,7 +12,7 @@
 
 #include <benchmark/benchmark.h>
 
-#include "dynamics/lift_test.h"
+#include "dynamics/lift_trial.h"
 #include "dynamics/simulation.h"
 #include "plan/plan.h"
 #include "scene/scene.h"
@@ -22,7 +22,7 @@ namespace {
 using namespace graspsim;
 
 /// approach_savings false: the object is simulated at rest and the approach runs the full
-/// solver iterations (lift_test.h), the replay as it was before those two savings.
+/// solver iterations (lift_trial.h), the replay as it was before those two savings.
 void liftTest(benchmark::State& state, const char* scene_file, const char* plan_file, double dt,
               bool approach_savings = true) {
   const auto scene = loadScene(std::string(GRASPSIM_SOURCE_DIR) + "/" + scene_file);

@@ -10,13 +10,15 @@
 #include <iomanip>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "planners/plan_request.h"
 #include "commands.h"
 #include "cli_util.h"
 #include "core/error.h"
 #include "core/text_file.h"
-#include "dynamics/lift_test.h"
+#include "dynamics/lift_frames.h"
+#include "dynamics/lift_trial.h"
 #include "plan/plan_validation.h"
 #include "planners/grasp_rrt.h"
 #include "render/plan_overlays.h"
@@ -93,14 +95,16 @@ int runRun(const RunOptions& o) {
 
   LiftTestOptions lift;
   lift.squeeze = squeeze;
-  if (!o.frames.dir.empty()) lift.record_interval = 1.0 / o.frames.fps;
+  std::optional<LiftFrameRecorder> recorder;
+  if (!o.frames.dir.empty()) recorder.emplace(*scene, 1.0 / o.frames.fps);
+  if (recorder) recorder->attach(lift);
   const LiftVerdict v = runLiftTest(*scene, plan, lift, plan_file);
   writeTextFile(verdict_file, verdictWithPlan(verdictToJson(v), plan_file, plan_text, plan.scene, plan.seed));
   std::cout << "simulate: " << (v.failure == LiftFailure::SimulationFault ? "SIMULATION FAULT" : v.held ? "HELD" : "DROPPED") << " ("
             << v.reason << "; " << v.hand_contacts << " hand contact points for " << v.planned_contacts
             << " planned contacts, slip in the hold " << v.slip_m << " m) -> " << verdict_file << '\n';
   std::cout.flush();  // the frame writer reports on stderr: keep the lines in order when piped
-  if (!o.frames.dir.empty()) writeReplayFrames(*scene, v, o.frames, "run");
+  if (recorder) writeReplayFrames(*scene, recorder->frames(), o.frames, "run");
   return v.held ? 0 : 1;
 }
 

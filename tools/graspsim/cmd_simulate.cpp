@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <optional>
 
 #include "cli_util.h"
@@ -16,7 +17,8 @@
 #include "replay_frames.h"
 #include "core/error.h"
 #include "core/text_file.h"
-#include "dynamics/lift_test.h"
+#include "dynamics/lift_frames.h"
+#include "dynamics/lift_trial.h"
 #include "plan/plan.h"
 #include "scene/scene.h"
 
@@ -43,10 +45,14 @@ int runSimulate(const SimulateOptions& o) {
   lo.preshape = o.preshape;
   lo.squeeze = squeezeModeFromName(o.squeeze, "--squeeze");
   lo.sim.time_step = o.dt;
-  lo.record_interval = !o.frames.dir.empty() ? 1.0 / o.frames.fps : (o.out.empty() ? 0.0 : o.record_interval);
   checkLiftTestArguments(lo);
   checkFrameOutput(o.frames);
   const auto scene = loadScene(o.scene);
+  // Frames for --frames (at its fps) or for replay.json (--out).
+  std::optional<LiftFrameRecorder> recorder;
+  if (!o.frames.dir.empty() || !o.out.empty())
+    recorder.emplace(*scene, !o.frames.dir.empty() ? 1.0 / o.frames.fps : o.record_interval);
+  if (recorder) recorder->attach(lo);
   const std::string plan_text = readTextFile(o.plan, "plan file");
   const Plan plan = planFromJson(plan_text, o.plan);
   // Outputs are checked (and what an earlier run left there removed) before the simulation.
@@ -66,9 +72,11 @@ int runSimulate(const SimulateOptions& o) {
 
   if (!o.out.empty()) {
     writeTextFile(verdict_file.string(), verdictWithPlan(json, o.plan, plan_text, plan.scene, plan.seed));
-    writeTextFile(replay_file.string(), verdictWithPlan(verdictToJson(v, true), o.plan, plan_text, plan.scene, plan.seed));
+    nlohmann::ordered_json replay = nlohmann::ordered_json::parse(verdictToJson(v));
+    replay["frames"] = nlohmann::ordered_json::parse(framesToJson(recorder->frames()));
+    writeTextFile(replay_file.string(), verdictWithPlan(replay.dump(1), o.plan, plan_text, plan.scene, plan.seed));
   }
-  if (!o.frames.dir.empty()) writeReplayFrames(*scene, v, o.frames, "simulate");
+  if (!o.frames.dir.empty()) writeReplayFrames(*scene, recorder->frames(), o.frames, "simulate");
   if (o.json) {
     std::cout << json << '\n';
   } else {

@@ -48,23 +48,23 @@ void prepareFrameDirectory(const FrameOutput& f) {
   if (ec) throw Error("--frames", "cannot clear the old frames in '" + f.dir + "': " + ec.message());
 }
 
-void writeReplayFrames(const Scene& scene, const LiftVerdict& v, const FrameOutput& f, const std::string& command) {
+void writeReplayFrames(const Scene& scene, const std::vector<LiftFrame>& frames, const FrameOutput& f, const std::string& command) {
   const Camera& cam = requireCamera(scene, f.camera);
   prepareFrameDirectory(f);
   render::Renderer renderer;
   render::SceneStyle style;
   style.use_sim_mesh = true;  // the solid the simulator moves
-  for (std::size_t i = 0; i < v.frames.size(); ++i) {
+  for (std::size_t i = 0; i < frames.size(); ++i) {
     char name[32];
     std::snprintf(name, sizeof name, "frame_%05zu.png", i);
     // Dynamic environment bodies (the ketchup bottle) where the simulator had them; the draw
     // list keeps environment body i at solids[i].
-    render::DrawList list = render::describeScene(scene, v.frames[i].q, v.frames[i].X_WO, style);
+    render::DrawList list = render::describeScene(scene, frames[i].q, frames[i].X_WO, style);
     for (std::size_t b = 0, d = 0; b < scene.environment.size(); ++b)
-      if (scene.environment[b].dynamic && d < v.frames[i].X_W_bodies.size()) list.solids[b].X_WS = v.frames[i].X_W_bodies[d++];
+      if (scene.environment[b].dynamic && d < frames[i].X_W_bodies.size()) list.solids[b].X_WS = frames[i].X_W_bodies[d++];
     render::writePng(renderer.render(list, cam), (std::filesystem::path(f.dir) / name).string());
   }
-  std::fprintf(stderr, "wrote %zu frames to %s\n", v.frames.size(), f.dir.c_str());
+  std::fprintf(stderr, "wrote %zu frames to %s\n", frames.size(), f.dir.c_str());
   if (f.video.empty()) return;
   if (std::system("command -v ffmpeg >/dev/null 2>&1") != 0) {
     std::fprintf(stderr, "graspsim %s: --video needs ffmpeg, which is not installed (apt-get install ffmpeg); the frames are in %s\n",

@@ -5,7 +5,7 @@
 #include <CLI/CLI.hpp>
 #include <string>
 
-#include "dynamics/lift_test.h"
+#include "dynamics/lift_frames.h"
 #include "scene/scene.h"
 
 namespace graspsim::cli {
@@ -28,8 +28,8 @@ void checkFrameOutput(const FrameOutput& f);
 /// Creates the frame directory (Error naming --frames if it cannot be) and removes the
 /// frame_*.png an earlier run left there, so that a shorter replay is not followed by stale frames.
 void prepareFrameDirectory(const FrameOutput& f);
-/// Renders verdict.frames (recorded with record_interval = 1 / fps). `command` names the
+/// Renders the frames of a replay (a LiftFrameRecorder at 1 / fps). `command` names the
 /// subcommand in messages.
-void writeReplayFrames(const Scene& scene, const LiftVerdict& verdict, const FrameOutput& f, const std::string& command);
+void writeReplayFrames(const Scene& scene, const std::vector<LiftFrame>& frames, const FrameOutput& f, const std::string& command);
 
 }  // namespace graspsim::cli

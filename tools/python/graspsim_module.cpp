@@ -37,7 +37,8 @@
 #include "core/arguments.h"
 #include "core/error.h"
 #include "../graspsim/option_names.h"
-#include "dynamics/lift_test.h"
+#include "dynamics/lift_frames.h"
+#include "dynamics/lift_trial.h"
 #include "grasp/contact_quality.h"
 #include "plan/plan.h"
 #include "plan/plan_validation.h"
@@ -114,9 +115,8 @@ struct SimulationResult {
 };
 
 /// The hands' GCP poses at the recorded configurations (forward kinematics at the scene's root).
-void recordPoses(const Scene& scene, const Plan& plan, SimulationResult& r) {
+void recordPoses(const Scene& scene, const Plan& plan, const std::vector<LiftFrame>& frames, SimulationResult& r) {
   const RobotModel& m = scene.robot->model;
-  const auto& frames = r.verdict.frames;
   r.q.resize(static_cast<Eigen::Index>(frames.size()), m.nq());
   RobotState state;
   for (std::size_t i = 0; i < frames.size(); ++i) {
@@ -480,11 +480,14 @@ PYBIND11_MODULE(_graspsim, m) {
         lo.sim.time_step = dt;
         lo.hold_time = hold;
         lo.preshape = preshape;
-        if (record) {
-          if (!(record_interval > 0.0 && record_interval <= 1.0)) throw Error("record_interval", "must lie in (0, 1] s");
-          lo.record_interval = record_interval;
-        }
+        if (record && !(record_interval > 0.0 && record_interval <= 1.0))
+          throw Error("record_interval", "must lie in (0, 1] s");
         checkLiftTestArguments(lo);
+        std::optional<LiftFrameRecorder> recorder;
+        if (record) {
+          recorder.emplace(*scene, record_interval);
+          recorder->attach(lo);
+        }
         SimulationResult r;
         {
           py::gil_scoped_release release;
@@ -494,11 +497,8 @@ PYBIND11_MODULE(_graspsim, m) {
           } else {
             r.verdict = runLiftTest(*scene, plan, lo, where);
           }
-          if (record) recordPoses(*scene, plan, r);
+          if (recorder) recordPoses(*scene, plan, recorder->frames(), r);
         }
-        r.verdict.frames.clear();
-        if (r.robust)
-          for (auto& [name, v] : r.robust->variants) v.frames.clear();
         return r;
       },
       py::arg("scene"), py::arg("plan"), py::arg("shake") = false, py::arg("grip_effort") = py::none(),

@@ -147,8 +147,8 @@ struct LiftTestOptions {
   /// Solver iterations in approach steps without any contact (the full
   /// SimOptions::solver_iterations otherwise; 0: always the full count). See the phase list.
   int approach_iterations = 10;
-  double record_interval = 0.0;     ///< s between recorded frames (0: none)
-  /// Called after every step with the simulation and the phase name (diagnostics, rendering).
+  /// Called after every step with the simulation and the phase name (diagnostics; frames for
+  /// rendering: LiftFrameRecorder, dynamics/lift_frames.h).
   std::function<void(const Simulation&, const std::string&)> observer;
   // Verdict thresholds (issue 7).
   double min_rise_fraction = 0.9;
@@ -158,15 +158,6 @@ struct LiftTestOptions {
   /// contacts of a sound replay stay below 1 mm, so 5 mm means the solver let a finger sink
   /// through half its thickness.
   double max_penetration = 0.005;
-};
-
-/// A recorded instant, for rendering a replay.
-struct LiftFrame {
-  double t = 0.0;
-  std::string phase;
-  Eigen::VectorXd q;                ///< full measured configuration
-  Eigen::Isometry3d X_WO = Eigen::Isometry3d::Identity();
-  std::vector<Eigen::Isometry3d> X_W_bodies;  ///< dynamic environment bodies, scene order
 };
 
 /// Why a replay did not hold, by the phase that failed (classifyLiftOutcome says how each is told
@@ -223,7 +214,6 @@ struct LiftVerdict {
   double object_rest_s = 0.0;         ///< simulated time the object spent at rest (approach, rest_object)
   std::vector<std::pair<std::string, double>> phases;  ///< phase name -> start time (s)
   Eigen::Isometry3d final_object_pose = Eigen::Isometry3d::Identity();
-  std::vector<LiftFrame> frames;
 };
 
 /// Checks the options a user sets (`graspsim simulate`, the Python bindings' simulate()): the grip
@@ -252,7 +242,7 @@ RobustnessVerdict judgeRobustness(const Scene& scene, const Plan& plan, const Li
 
 /// The nominal variant's verdict (verdictToJson) with a "robustness" object: the answer and each
 /// variant's held, failure and reason.
-std::string robustnessToJson(const RobustnessVerdict& r, bool include_frames = false);
+std::string robustnessToJson(const RobustnessVerdict& r);
 
 /// Sets v.failure, v.failed_phase and v.reason from the measured figures of a finished replay
 /// (v.held, status, penetration, thrown, closing displacement, hand rise, drop time, rise, slip,
@@ -260,6 +250,6 @@ std::string robustnessToJson(const RobustnessVerdict& r, bool include_frames = f
 void classifyLiftOutcome(LiftVerdict& v, const LiftTestOptions& options, double lift);
 
 /// The verdict as a JSON object (the issue's keys first; drop_time_s is null when nothing dropped).
-std::string verdictToJson(const LiftVerdict& verdict, bool include_frames = false);
+std::string verdictToJson(const LiftVerdict& verdict);
 
 }  // namespace graspsim

@@ -1,4 +1,4 @@
-#include "dynamics/lift_test.h"
+#include "dynamics/lift_trial.h"
 
 #include <algorithm>
 #include <chrono>
@@ -39,9 +39,9 @@ struct FingerCommand {
 
 namespace {
 
-/// One replay of a plan, phase by phase (lift_test.h). The constructor does the set-up (retimed
+/// One replay of a plan, phase by phase (lift_trial.h). The constructor does the set-up (retimed
 /// paths, the union of arm joints, the finger commands, the simulation); run() reads as the
-/// phases and ends with the verdict. Per-step bookkeeping (tracking, frames, the object in the
+/// phases and ends with the verdict. Per-step bookkeeping (tracking, the observer, the object in the
 /// hands, drop and fault detection) lives in advance(), so that every phase steps the same way.
 class LiftTrial {
  public:
@@ -156,7 +156,6 @@ class LiftTrial {
   bool squeezing_ = false;
   bool track_ = true;
   bool measure_hands_ = false;  ///< from the lift on
-  double next_record_ = 0.0;
   Eigen::Isometry3d X_WO_close_ = Eigen::Isometry3d::Identity();  ///< the object when the hand starts closing
   bool measure_closing_ = false;
   std::vector<Eigen::Isometry3d> X_HO_now_, X_HO_lift_, X_HO_hold_;
@@ -299,10 +298,10 @@ void LiftTrial::predictLiftMargin(const GraspForceProblem& problem) {
   v_.planned_lift_margin = solveGraspForces(problem, criterion.wrenches()).margin;
 }
 
-// The balanced squeeze (lift_test.h, phase 2). One hand only: the hands of a bimanual grasp
+// The balanced squeeze (lift_trial.h, phase 2). One hand only: the hands of a bimanual grasp
 // press against each other through the object and the position-controlled arms hold them apart,
 // so neither hand pushes the object away; balancing the union of both hands' contacts measured
-// worse (lift_test.h). The hand mutations of the negative tests keep the full grip: they ask
+// worse (lift_trial.h). The hand mutations of the negative tests keep the full grip: they ask
 // whether a broken grasp can hold at all.
 void LiftTrial::balanceSqueeze(const GraspForceProblem& problem) {
   if (opt_.mutation != HandMutation::None) return;
@@ -349,17 +348,6 @@ bool LiftTrial::advance() {
       in_hand = in_hand && (X_HO_now_[i].translation() - X_HO_lift_[i].translation()).norm() <= opt_.max_slip;
     if (in_hand && sim_->objectVelocity().head<3>().norm() > bound) v_.thrown_s = sim_->time();
   }
-  if (opt_.record_interval > 0 && sim_->time() + 1e-9 >= next_record_) {
-    LiftFrame f;
-    f.t = sim_->time();
-    f.phase = phase_;
-    f.q = sim_->jointPositions();
-    f.X_WO = sim_->objectPose();
-    for (std::size_t b = 0; b < scene_.environment.size(); ++b)
-      if (scene_.environment[b].dynamic) f.X_W_bodies.push_back(sim_->bodyPose(static_cast<int>(b)));
-    v_.frames.push_back(std::move(f));
-    next_record_ += opt_.record_interval;
-  }
   return ok;
 }
 
@@ -377,7 +365,7 @@ bool LiftTrial::approach() {
     still_steps = still ? still_steps + 1 : 0;
     if (still_steps >= opt_.rest_steps) sim_->restObject();  // false (and nothing) once it woke
   };
-  // Contact-free steps of the approach: fewer solver iterations (lift_test.h).
+  // Contact-free steps of the approach: fewer solver iterations (lift_trial.h).
   const bool reduce_iterations = opt_.approach_iterations > 0 && opt_.approach_iterations < opt_.sim.solver_iterations;
   bool ok = true;
   for (long k = 1; ok && k <= steps(t_approach); ++k) {
@@ -419,7 +407,7 @@ bool LiftTrial::ramp(double FingerCommand::*from, double FingerCommand::*to) {
 // 2. Close: to the planned closed values, every joint arriving at the same time (the contacts
 //    form together, as planned, instead of the first finger pushing the object away), at the
 //    full grip effort; then on by the squeeze margin, where the stalled motors saturate at their
-//    squeeze efforts (balanced or the full grip, lift_test.h).
+//    squeeze efforts (balanced or the full grip, lift_trial.h).
 bool LiftTrial::close() {
   beginPhase("close");
   closing_ = true;
@@ -687,8 +675,7 @@ const char* toString(Robustness r) {
 RobustnessVerdict judgeRobustness(const Scene& scene, const Plan& plan, const LiftTestOptions& options, const std::string& where) {
   RobustnessVerdict out;
   out.variants.emplace_back("nominal", runLiftTest(scene, plan, options, where));
-  LiftTestOptions quiet = options;  // frames and the observer are the nominal replay's
-  quiet.record_interval = 0.0;
+  LiftTestOptions quiet = options;  // the observer (a recorder, say) is the nominal replay's
   quiet.observer = nullptr;
   for (const double f : {0.8, 1.2}) {
     Scene s = scene;
@@ -706,8 +693,8 @@ RobustnessVerdict judgeRobustness(const Scene& scene, const Plan& plan, const Li
   return out;
 }
 
-std::string robustnessToJson(const RobustnessVerdict& r, bool include_frames) {
-  nlohmann::ordered_json j = nlohmann::ordered_json::parse(verdictToJson(r.variants.front().second, include_frames));
+std::string robustnessToJson(const RobustnessVerdict& r) {
+  nlohmann::ordered_json j = nlohmann::ordered_json::parse(verdictToJson(r.variants.front().second));
   nlohmann::ordered_json out;
   out["verdict"] = toString(r.robustness);
   for (const auto& [name, v] : r.variants)
@@ -716,7 +703,7 @@ std::string robustnessToJson(const RobustnessVerdict& r, bool include_frames) {
   return j.dump(1);
 }
 
-std::string verdictToJson(const LiftVerdict& v, bool include_frames) {
+std::string verdictToJson(const LiftVerdict& v) {
   nlohmann::ordered_json j;
   j["held"] = v.held;
   j["rise_m"] = v.rise_m;
@@ -751,17 +738,6 @@ std::string verdictToJson(const LiftVerdict& v, bool include_frames) {
   const Eigen::Vector4d q = quaternionWxyz(X.linear());
   j["final_object_pose"] = {{"position", {X.translation().x(), X.translation().y(), X.translation().z()}},
                             {"quaternion_wxyz", {q[0], q[1], q[2], q[3]}}};
-  if (include_frames) {
-    nlohmann::ordered_json frames = nlohmann::ordered_json::array();
-    for (const auto& f : v.frames) {
-      const Eigen::Vector4d fq = quaternionWxyz(f.X_WO.linear());
-      frames.push_back({{"t", f.t},
-                        {"phase", f.phase},
-                        {"q", std::vector<double>(f.q.data(), f.q.data() + f.q.size())},
-                        {"object", {f.X_WO.translation().x(), f.X_WO.translation().y(), f.X_WO.translation().z(), fq[0], fq[1], fq[2], fq[3]}}});
-    }
-    j["frames"] = frames;
-  }
   return j.dump(1);
 }
 
