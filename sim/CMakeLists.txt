@@ -7,6 +7,7 @@ add_library(graspsim_sim SHARED
   control/cartesian.cpp
   dynamics/mass_properties.cpp
   dynamics/convex_decomposition.cpp
+  dynamics/decomposition_cache.cpp
   dynamics/hull_shape.cpp
   dynamics/joint_limit.cpp
   dynamics/joint_motor.cpp

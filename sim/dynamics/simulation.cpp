@@ -13,6 +13,7 @@
 #include <set>
 
 #include "core/error.h"
+#include "dynamics/decomposition_cache.h"
 #include "dynamics/hull_shape.h"
 #include "dynamics/joint_limit.h"
 #include "dynamics/joint_motor.h"
@@ -172,7 +173,8 @@ struct Simulation::Impl {
 
   /// Compound of the convex pieces of a mesh, with the mesh frame at X_SM in the shape frame.
   btCollisionShape* makeDecomposed(const TriangleMesh& mesh, const Eigen::Isometry3d& X_SM, int* n_pieces = nullptr) {
-    const auto pieces = decomposeConvex(mesh, options.decomposition);
+    const auto cached = decomposeConvexCached(mesh, options.decomposition);
+    const std::vector<ConvexPiece>& pieces = *cached;
     auto* compound = new btCompoundShape(true, static_cast<int>(pieces.size()));
     keep(compound);
     // Each hull keeps the mesh frame and the compound places it: Bullet bounds a child by its

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <random>
 #include <cstdio>
 #include <filesystem>
@@ -151,6 +152,43 @@ TEST(Cli, PlanValidateAndRenderOnReferenceCan) {
   // No time-out and no iteration budget is refused rather than run forever.
   const CliRun unbounded = graspsim("plan " + scene + " --timeout 0");
   EXPECT_EQ(unbounded.code, 2);
+}
+
+// The convex decomposition cache on disk (dynamics/decomposition_cache.h): the first run writes
+// one file per decomposed mesh, a second run reads it (the file is not written again) and replays
+// the same verdict to the last bit; a corrupt file is ignored and rewritten, with the same
+// verdict again.
+TEST(Cli, DecompositionCacheOnDiskGivesTheSameReplay) {
+  const auto dir = scratch() / "decomposition_cache";
+  std::filesystem::remove_all(dir);
+  ASSERT_EQ(setenv("GRASPSIM_CACHE_DIR", dir.c_str(), 1), 0);
+  const std::string args = "simulate " + q(src("scenes/compare_free.yaml")) + " " +
+                           q(src("tests/physics/data/compare_free.plan.json")) + " --hold 0.5 --json";
+  const auto files = [&] {
+    std::map<std::filesystem::path, std::filesystem::file_time_type> f;
+    if (std::filesystem::exists(dir))
+      for (const auto& e : std::filesystem::directory_iterator(dir)) f[e.path()] = e.last_write_time();
+    return f;
+  };
+  const auto outcome = [](const CliRun& r) {
+    const auto j = nlohmann::json::parse(r.out);
+    return j["final_object_pose"].dump() + " " + j["slip_m"].dump() + " " + j["held"].dump();
+  };
+  const CliRun first = graspsim(args);
+  ASSERT_EQ(first.code, 0) << first.err;
+  const auto written = files();
+  ASSERT_FALSE(written.empty()) << "no cache file in " << dir;
+  for (const auto& [path, t] : written) EXPECT_EQ(path.extension(), ".bin") << path;  // no temporary left behind
+  const CliRun second = graspsim(args);
+  ASSERT_EQ(second.code, 0) << second.err;
+  EXPECT_EQ(files(), written) << "a cached file was written again";
+  EXPECT_EQ(outcome(second), outcome(first));
+  for (const auto& [path, t] : written) std::ofstream(path, std::ios::trunc) << "not hulls";
+  const CliRun third = graspsim(args);
+  ASSERT_EQ(third.code, 0) << third.err;
+  EXPECT_EQ(outcome(third), outcome(first));
+  for (const auto& [path, t] : files()) EXPECT_GT(std::filesystem::file_size(path), 100u) << path << " not rewritten";
+  unsetenv("GRASPSIM_CACHE_DIR");
 }
 
 TEST(Cli, SimulateAPlannedGrasp) {

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "dynamics/convex_decomposition.h"
+#include "dynamics/decomposition_cache.h"
 #include "physics_util.h"
 
 namespace graspsim {
@@ -47,6 +48,31 @@ TEST(ConvexDecomposition, Deterministic) {
   const auto a = cupPieces(), b = cupPieces();
   ASSERT_EQ(a.size(), b.size());
   for (std::size_t i = 0; i < a.size(); ++i) EXPECT_EQ(a[i].points, b[i].points);
+}
+
+// The in-process cache gives decomposeConvex's pieces exactly (the same doubles), computes a
+// mesh once, and a changed mesh or option is another entry, not a stale hit.
+TEST(DecompositionCache, SamePiecesOncePerMeshAndOptions) {
+  auto scene = loadScene(test::sourcePath("scenes/kitchen_drawer_cup.yaml"));
+  TriangleMesh moved = *scene->object.mesh;  // a mesh no other test in this process decomposes
+  for (auto& v : moved.vertices) v.x() += 1.0;
+  const auto before = decompositionCacheStats();
+  const auto cached = decomposeConvexCached(moved);
+  const auto direct = decomposeConvex(moved);
+  ASSERT_EQ(cached->size(), direct.size());
+  for (std::size_t i = 0; i < direct.size(); ++i) {
+    EXPECT_EQ((*cached)[i].whole_part, direct[i].whole_part);
+    EXPECT_EQ((*cached)[i].points, direct[i].points) << "piece " << i;
+  }
+  EXPECT_EQ(decomposeConvexCached(moved).get(), cached.get());
+  ConvexDecompositionOptions coarser;
+  coarser.surface_tolerance = 0.002;
+  EXPECT_NE(decomposeConvexCached(moved, coarser).get(), cached.get());
+  moved.vertices[0].z() += 1e-6;
+  EXPECT_NE(decomposeConvexCached(moved).get(), cached.get());
+  const auto after = decompositionCacheStats();
+  EXPECT_EQ(after.computed - before.computed, 3);
+  EXPECT_EQ(after.memory_hits - before.memory_hits, 1);
 }
 
 }  // namespace

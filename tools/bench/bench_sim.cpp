@@ -85,8 +85,30 @@ void BM_Step_DrawerAtRest(benchmark::State& state) {
   state.counters["object_pieces"] = sim.stats().object_pieces;
 }
 
+/// Building the simulation of a scene (the robot multibody, the environment, the object's convex
+/// decomposition): the set-up every replay pays before its first step.
+void simulationSetUp(benchmark::State& state, const char* scene_file) {
+  const auto scene = loadScene(std::string(GRASPSIM_SOURCE_DIR) + "/" + scene_file);
+  int pieces = 0;
+  for (auto _ : state) {
+    Simulation sim(*scene, scene->robot->model, SimOptions{});
+    pieces = sim.stats().object_pieces;
+  }
+  state.counters["object_pieces"] = pieces;
+}
+void BM_SetUp_DrawerCup(benchmark::State& s) { simulationSetUp(s, "scenes/kitchen_drawer_cup.yaml"); }
+void BM_SetUp_SprayBottle(benchmark::State& s) { simulationSetUp(s, "scenes/compare_free.yaml"); }
+void BM_SetUp_Wok(benchmark::State& s) { simulationSetUp(s, "scenes/sideboard_wok.yaml"); }
+void BM_SetUp_Bike(benchmark::State& s) { simulationSetUp(s, "scenes/bike.yaml"); }
+void BM_SetUp_Mug(benchmark::State& s) { simulationSetUp(s, "scenes/panda_table_mug.yaml"); }
+
 }  // namespace
 
+BENCHMARK(BM_SetUp_DrawerCup)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SetUp_SprayBottle)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SetUp_Wok)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SetUp_Bike)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SetUp_Mug)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_LiftTest_DrawerCupSeed104)->Unit(benchmark::kSecond)->Iterations(1);
 BENCHMARK(BM_LiftTest_DrawerCupSeed104_NoApproachSavings)->Unit(benchmark::kSecond)->Iterations(1);
 BENCHMARK(BM_LiftTest_DrawerCup)->Unit(benchmark::kSecond)->Iterations(1);

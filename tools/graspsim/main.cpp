@@ -9,11 +9,14 @@
 
 #include "commands.h"
 #include "core/error.h"
+#include "dynamics/decomposition_cache.h"
 #include "option_names.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"graspsim: simultaneous grasp and motion planning (Grasp-RRT) with Bullet checking and rendering"};
   app.require_subcommand(1);
+  // Replays decompose their objects once per mesh content across runs (decomposition_cache.h).
+  graspsim::setDecompositionCacheDirectory(graspsim::defaultDecompositionCacheDirectory());
   app.set_version_flag("--version", "graspsim " GRASPSIM_VERSION);
   int exit_code = 0;
   graspsim::cli::addInfoCommand(app, exit_code);

@@ -37,6 +37,7 @@
 #include "core/arguments.h"
 #include "core/error.h"
 #include "../graspsim/option_names.h"
+#include "dynamics/decomposition_cache.h"
 #include "dynamics/lift_frames.h"
 #include "dynamics/lift_trial.h"
 #include "grasp/contact_quality.h"
@@ -149,6 +150,8 @@ void raiseError(const py::exception<Error>& type, const std::string& message, co
 
 PYBIND11_MODULE(_graspsim, m) {
   m.doc() = "graspsim: simultaneous grasp and motion planning (Grasp-RRT), Bullet lift test, OSMesa rendering";
+  // The same decomposition cache directory as the command line (dynamics/decomposition_cache.h).
+  setDecompositionCacheDirectory(defaultDecompositionCacheDirectory());
 
   static py::exception<Error> error(m, "Error", PyExc_Exception);
   py::register_exception_translator([](std::exception_ptr p) {
