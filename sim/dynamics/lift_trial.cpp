@@ -74,6 +74,7 @@ class LiftTrial {
   bool settle();
   bool lift();
   bool hold();
+  bool holdSettled(const std::vector<Eigen::Isometry3d>& X_HO_window, double windows_left) const;
   bool shake();
   LiftVerdict verdict();
 
@@ -510,7 +511,11 @@ bool LiftTrial::hold() {
   double grip_sum = 0.0;
   long grip_n = 0;
   bool ok = true;
-  for (long k = 1; ok && k <= steps(opt_.hold_time); ++k) {
+  const long n = steps(opt_.hold_time);
+  const bool may_end = opt_.end_hold_when_settled && !opt_.shake;
+  const long window = std::max(1L, steps(opt_.settled_window));
+  std::vector<Eigen::Isometry3d> X_HO_window = X_HO_now_;
+  for (long k = 1; ok && k <= n; ++k) {
     ok = advance();
     checkDrop();
     measureHold();
@@ -519,9 +524,31 @@ bool LiftTrial::hold() {
       if (c.link >= 0 && hand_links_.count(c.link)) f += c.normal_force;
     grip_sum += f;
     ++grip_n;
+    if (may_end && k % window == 0 && k < n) {
+      if (holdSettled(X_HO_window, static_cast<double>(n - k) / static_cast<double>(window))) {
+        v_.hold_skipped_s = static_cast<double>(n - k) * dt_;
+        break;
+      }
+      X_HO_window = X_HO_now_;
+    }
   }
   v_.grip_force_n = grip_n > 0 ? grip_sum / grip_n : 0.0;
   return ok;
+}
+
+// Phase 5's early end: dropped already (slipped by max_slip in the hold), or still in every hand
+// over the last window and, creeping on at the window's bound for `windows_left` more windows,
+// still within half of the verdict's slip and rotation bounds.
+bool LiftTrial::holdSettled(const std::vector<Eigen::Isometry3d>& X_HO_window, double windows_left) const {
+  if (v_.slip_m >= opt_.max_slip) return true;
+  for (std::size_t i = 0; i < X_HO_now_.size(); ++i) {
+    const double moved = (X_HO_now_[i].translation() - X_HO_window[i].translation()).norm();
+    const double turned =
+        Eigen::AngleAxisd(X_HO_window[i].linear().transpose() * X_HO_now_[i].linear()).angle() * 180.0 / M_PI;
+    if (moved >= opt_.settled_motion || turned >= opt_.settled_turn_deg) return false;
+  }
+  return v_.slip_m + windows_left * opt_.settled_motion < 0.5 * opt_.max_slip &&
+         v_.rotation_deg + windows_left * opt_.settled_turn_deg < 0.5 * opt_.max_rotation_deg;
 }
 
 // 6. Shake: the hands oscillate along world x, y, then z.
@@ -724,6 +751,7 @@ std::string verdictToJson(const LiftVerdict& v) {
   j["planned_contacts"] = v.planned_contacts;
   j["closing_displacement_m"] = v.closing_displacement_m;
   j["lift_overrun_s"] = v.lift_overrun_s;
+  j["hold_skipped_s"] = v.hold_skipped_s;
   j["squeeze"] = v.squeeze;
   j["planned_lift_margin"] = v.planned_lift_margin ? nlohmann::ordered_json(*v.planned_lift_margin) : nlohmann::ordered_json(nullptr);
   j["hand_rise_m"] = v.hand_rise_m;

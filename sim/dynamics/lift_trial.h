@@ -63,7 +63,13 @@
 //     (2 s) has passed; LiftVerdict::lift_overrun_s says how long. Measured on sideboard_wok
 //     seeds 1, 4 and 8 (lift criterion): the hands rose 84-87 mm in the profile's time and the
 //     verdict was arm_could_not_follow; driven on, they reach 99 mm and all three hold.
-//  5. hold     — `hold_time` (3 s) with the arm still.
+//  5. hold     — `hold_time` (3 s) with the arm still. It ends early when its outcome is
+//     settled (`end_hold_when_settled`): checked every `settled_window` (0.5 s), the object
+//     moved less than 0.05 mm and turned less than 0.05 deg in every hand over the window, and at
+//     that rate the rest of the hold would add at most 0.25 mm and 0.25 deg, far inside the
+//     verdict's 2 cm and 10 deg; or the object has already slipped 2 cm (dropped, and nothing
+//     later changes that). A static contact solution under constant commands stays static, so
+//     a held grasp at rest stays held; LiftVerdict::hold_skipped_s says how much was skipped.
 //  6. shake    — optional: the hands oscillate along world x, y, then z.
 //
 // Verdict: held iff the object rose by >= 90 % of the lift height and, during the hold (and the
@@ -131,6 +137,15 @@ struct LiftTestOptions {
   double lift_finish_time = 2.0;    ///< s the hands may take beyond the lift profile (phase 4)
   double lift_finish_tolerance = 1e-3;  ///< m below the lift height at which the lift is finished
   double hold_time = 3.0;           ///< s
+  /// End the hold once its outcome is settled (phase 5): the object has stayed within
+  /// `settled_motion` and `settled_turn_deg` of its pose in every hand over a whole
+  /// `settled_window`, and creeping on at that rate for the rest of the hold would keep it under
+  /// half of max_slip and max_rotation_deg; or it has already slipped by max_slip (dropped).
+  /// Never with `shake`. False: the full hold_time, always.
+  bool end_hold_when_settled = true;
+  double settled_window = 0.5;       ///< s
+  double settled_motion = 5e-5;      ///< m per window (0.1 mm/s)
+  double settled_turn_deg = 0.05;    ///< deg per window
   bool shake = false;
   double shake_amplitude = 0.015;   ///< m
   double shake_frequency = 1.5;     ///< Hz (peak speed 0.14 m/s, peak acceleration 1.3 m/s^2)
@@ -207,6 +222,7 @@ struct LiftVerdict {
   double lift_tracking_error_rad = 0; ///< max |commanded - measured| of the arm joints during the lift
   double lift_duration_s = 0.0;       ///< the lift profile's length
   double lift_overrun_s = 0.0;        ///< time the hands took beyond the profile to reach the height (phase 4)
+  double hold_skipped_s = 0.0;        ///< hold time not simulated because the outcome was settled (phase 5)
   double rise_at_drop_m = 0.0;        ///< object rise when the slip first exceeded max_slip
   std::optional<double> thrown_s;     ///< simulated time at which the object was thrown (a fault)
   double sim_time_s = 0.0;

@@ -37,6 +37,7 @@ struct RunOptions {
   FrameOutput frames;
   std::string criterion = "force-closure";
   std::string squeeze = toString(LiftTestOptions{}.squeeze);
+  bool full_hold = false;
 };
 
 /// The plan in one picture: the grasp with tree, approach movements, paths, friction cones and
@@ -95,6 +96,7 @@ int runRun(const RunOptions& o) {
 
   LiftTestOptions lift;
   lift.squeeze = squeeze;
+  lift.end_hold_when_settled = !o.full_hold;
   std::optional<LiftFrameRecorder> recorder;
   if (!o.frames.dir.empty()) recorder.emplace(*scene, 1.0 / o.frames.fps);
   if (recorder) recorder->attach(lift);
@@ -123,6 +125,7 @@ void addRunCommand(CLI::App& root, int& exit_code) {
       ->capture_default_str();
   sub->add_option("--out", o->out, "Output directory")->capture_default_str();
   addSqueezeOption(*sub, o->squeeze);
+  addFullHoldOption(*sub, o->full_hold);
   addFrameOptions(*sub, o->frames);
   sub->add_option("--summary", o->summary, "Render the plan with its search overlays into FILE.png");
   sub->callback([o, &exit_code] { exit_code = runRun(*o); });

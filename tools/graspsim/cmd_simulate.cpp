@@ -27,7 +27,7 @@ namespace {
 
 struct SimulateOptions {
   std::string scene, plan, out;
-  bool shake = false, json = false, robustness = false;
+  bool shake = false, json = false, robustness = false, full_hold = false;
   double dt = LiftTestOptions{}.sim.time_step;
   std::optional<double> grip_effort;  // unset: the hand description's grip
   double hold_time = LiftTestOptions{}.hold_time;
@@ -42,6 +42,7 @@ int runSimulate(const SimulateOptions& o) {
   lo.shake = o.shake;
   lo.grip_effort = o.grip_effort;
   lo.hold_time = o.hold_time;
+  lo.end_hold_when_settled = !o.full_hold;
   lo.preshape = o.preshape;
   lo.squeeze = squeezeModeFromName(o.squeeze, "--squeeze");
   lo.sim.time_step = o.dt;
@@ -117,6 +118,7 @@ void addSimulateCommand(CLI::App& root, int& exit_code) {
                 "marginal (some do) or dropped (none do); exit 0 only when all hold");
   sub->add_option("--preshape", o->preshape, "Hand preshape during the approach (default: the plan's, else the hand's first)");
   addSqueezeOption(*sub, o->squeeze);
+  addFullHoldOption(*sub, o->full_hold);
   addFrameOptions(*sub, o->frames);
   sub->callback([o, &exit_code] { exit_code = runSimulate(*o); });
 }

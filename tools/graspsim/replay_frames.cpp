@@ -19,6 +19,12 @@ void addSqueezeOption(CLI::App& sub, std::string& squeeze) {
       ->capture_default_str();
 }
 
+void addFullHoldOption(CLI::App& sub, bool& full_hold) {
+  sub.add_flag("--full-hold", full_hold,
+               "Simulate the whole hold even when its outcome is settled (the object still in the hand, or dropped) "
+               "before it ends");
+}
+
 void addFrameOptions(CLI::App& sub, FrameOutput& f) {
   sub.add_option("--frames", f.dir, "Render the replay into DIR/frame_00000.png ...");
   sub.add_option("--fps", f.fps, "Frames per simulated second for --frames")->capture_default_str();

@@ -475,8 +475,9 @@ PYBIND11_MODULE(_graspsim, m) {
       "simulate",
       [](std::shared_ptr<Scene> scene, const Plan& plan, bool shake, std::optional<double> grip_effort, double dt, double hold,
          const std::string& preshape, bool robustness, bool record, double record_interval, const std::string& squeeze,
-         const std::string& where) {
+         bool full_hold, const std::string& where) {
         LiftTestOptions lo;
+        lo.end_hold_when_settled = !full_hold;
         lo.squeeze = squeezeModeFromName(squeeze, "squeeze");
         lo.shake = shake;
         lo.grip_effort = grip_effort;
@@ -507,7 +508,7 @@ PYBIND11_MODULE(_graspsim, m) {
       py::arg("scene"), py::arg("plan"), py::arg("shake") = false, py::arg("grip_effort") = py::none(),
       py::arg("dt") = LiftTestOptions{}.sim.time_step, py::arg("hold") = LiftTestOptions{}.hold_time, py::arg("preshape") = "",
       py::arg("robustness") = false, py::arg("record") = false, py::arg("record_interval") = 1.0 / 30.0,
-      py::arg("squeeze") = toString(LiftTestOptions{}.squeeze), py::arg("where") = "plan",
+      py::arg("squeeze") = toString(LiftTestOptions{}.squeeze), py::arg("full_hold") = false, py::arg("where") = "plan",
       "Replays the plan in Bullet (as `graspsim simulate`): approach, close, settle, lift, hold; returns the Verdict");
 
   // ---- Rendering ---------------------------------------------------------------------------
