@@ -671,6 +671,26 @@ bool CollisionWorld::linkHitsEnvironment(int link) {
   return false;
 }
 
+bool CollisionWorld::boxHitsEnvironment(const Eigen::Isometry3d& X_WB, const Eigen::Vector3d& half) const {
+  ConvexPart box;
+  auto shape = std::make_unique<btBoxShape>(toBt(half));
+  shape->setMargin(0.0);
+  box.shape = std::move(shape);
+  box.is_box = true;
+  box.obb_half = half;
+  box.place(X_WB);
+  for (const auto& o : impl_->obstacles) {
+    if (!aabbOverlap(box.aabb_min, box.aabb_max, o.aabb_min, o.aabb_max, impl_->clearance)) continue;
+    if (o.concave) {
+      if (Impl::convexVsMesh(box, *o.concave, impl_->clearance)) return true;
+    } else {
+      for (const auto& q : o.parts)
+        if (Impl::convexVsConvex(box, q, impl_->clearance)) return true;
+    }
+  }
+  return false;
+}
+
 bool CollisionWorld::linkHitsObject(int link) {
   const auto& lg = impl_->links[link];
   return lg.has_geometry() && impl_->linkVsObject(lg);

@@ -121,6 +121,10 @@ class CollisionWorld {
   bool linkHitsObject(int link);
   bool linksCollide(int link_a, int link_b);
 
+  /// True if a box (half extents `half`, pose X_WB) touches an environment body: a free-space
+  /// query that needs no robot, e.g. whether the straight way from a hand to the object is open.
+  bool boxHitsEnvironment(const Eigen::Isometry3d& X_WB, const Eigen::Vector3d& half) const;
+
   /// Closest points between each of `links` and the object at the current configuration;
   /// returns the closest one (link -1 if none of them has geometry).
   LinkObjectProximity closestToObject(const std::vector<int>& links);

@@ -1,5 +1,7 @@
 #include "grasp/approach_sphere.h"
 
+#include <algorithm>
+
 #include <cmath>
 #include <map>
 
@@ -43,6 +45,10 @@ ApproachSphere::ApproachSphere(const Eigen::Vector3d& centre_W, double radius, i
   nodes_.resize(n);
   filed_.assign(n, 0);
   used_.assign(n, 0);
+  attempts_.assign(n, 0);
+  successes_.assign(n, 0);
+  blocked_.assign(n, 0);
+  reward_.assign(n, 0.0);
   active_pos_.assign(n, -1);
 }
 
@@ -79,6 +85,8 @@ int ApproachSphere::file(int node, const Eigen::Vector3d& p_WG) {
   if (f < 0) return -1;
   nodes_[f].push_back(node);
   ++filed_[f];
+  if (node >= static_cast<int>(face_of_node_.size())) face_of_node_.resize(static_cast<std::size_t>(node) + 1, -1);
+  face_of_node_[static_cast<std::size_t>(node)] = f;
   if (active_pos_[f] < 0) {
     active_pos_[f] = static_cast<int>(active_.size());
     active_.push_back(f);
@@ -95,6 +103,30 @@ int ApproachSphere::draw(std::mt19937_64& rng, int probes) {
     if (face < 0 || used_[f] < used_[face]) face = f;
     if (used_[face] == 0) break;
   }
+  return takeNode(face, rng);
+}
+
+int ApproachSphere::drawLearned(std::mt19937_64& rng, double floor, int probes) {
+  if (active_.empty()) return -1;
+  if (std::uniform_real_distribution<double>(0.0, 1.0)(rng) < floor) return draw(rng, probes);
+  std::uniform_int_distribution<std::size_t> pick_face(0, active_.size() - 1);
+  int face = -1;
+  double best = -1.0;
+  for (int k = 0; k < std::max(probes, 1); ++k) {
+    const int f = active_[pick_face(rng)];
+    // A Beta(a, b) draw as X / (X + Y) with X ~ Gamma(a), Y ~ Gamma(b).
+    const double a = reward_[f] + 1.0, b = attempts_[f] - reward_[f] + 1.0;
+    const double x = std::gamma_distribution<double>(a, 1.0)(rng), y = std::gamma_distribution<double>(b, 1.0)(rng);
+    const double rate = x / (x + y);
+    if (rate > best) {
+      best = rate;
+      face = f;
+    }
+  }
+  return takeNode(face, rng);
+}
+
+int ApproachSphere::takeNode(int face, std::mt19937_64& rng) {
   ++used_[face];
   auto& list = nodes_[face];
   std::uniform_int_distribution<std::size_t> pick_node(0, list.size() - 1);
@@ -111,6 +143,18 @@ int ApproachSphere::draw(std::mt19937_64& rng, int probes) {
     active_pos_[face] = -1;
   }
   return node;
+}
+
+void ApproachSphere::record(int face, double reward, bool success, bool blocked) {
+  if (face < 0 || face >= faceCount()) return;
+  ++attempts_[face];
+  reward_[face] += std::clamp(reward, 0.0, 1.0);
+  if (success) ++successes_[face];
+  else if (blocked) ++blocked_[face];
+}
+
+int ApproachSphere::faceOfNode(int node) const {
+  return node >= 0 && node < static_cast<int>(face_of_node_.size()) ? face_of_node_[node] : -1;
 }
 
 }  // namespace graspsim

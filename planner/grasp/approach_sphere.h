@@ -4,7 +4,10 @@
 // are filed under the face that the direction (object centre -> GCP) passes through. A grasp
 // attempt draws a face roughly uniformly among the non-empty ones, preferring the least used,
 // and then one of its nodes; each node is used once. So approach directions are tried evenly
-// around the object however densely the tree covers each of them.
+// around the object however densely the tree covers each of them. That is the paper's draw
+// (draw()). drawLearned() also learns from what the attempts of each face came to: behind an
+// obstacle nearly every approach ends on the obstacle, and drawing those faces as often as the
+// open ones spends most attempts there.
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -37,6 +40,25 @@ class ApproachSphere {
   /// are drawn, the least used wins (a face never used wins at once), its use count goes up and
   /// one of its nodes is drawn uniformly. -1 if no face has nodes.
   int draw(std::mt19937_64& rng, int probes = 30);
+  /// The learning draw: with probability `floor` the draw above (so every face keeps being
+  /// tried); otherwise, of up to `probes` random non-empty faces, the one whose success rate
+  /// drawn from its Beta(successes + 1, failures + 1) posterior is highest (Thompson sampling).
+  /// A face that has never been tried draws from Beta(1, 1), uniform: it competes with the
+  /// best faces' rates until its own outcomes say otherwise. The rate is of the rewards
+  /// record() was given (fractional outcomes count as fractional successes). The drawn face's use count goes up
+  /// as in draw(); record() then files the outcome. -1 if no face has nodes.
+  int drawLearned(std::mt19937_64& rng, double floor = 0.1, int probes = 30);
+  /// What an attempt from a node of `face` came to: `reward` in [0, 1] (how close its grasp came
+  /// to being accepted), `success` (it was a candidate: force closure, or the lift criterion's
+  /// pass) and, for a failure, `blocked` (an obstacle on the straight way to the object).
+  void record(int face, double reward, bool success, bool blocked = false);
+  /// The face a node was filed under (-1 if it never was).
+  int faceOfNode(int node) const;
+
+  /// Per face: attempts recorded, of them successes, of the failures the blocked ones.
+  const std::vector<int>& attemptCounts() const { return attempts_; }
+  const std::vector<int>& successCounts() const { return successes_; }
+  const std::vector<int>& blockedCounts() const { return blocked_; }
 
   int faceCount() const { return static_cast<int>(sphere_.faces.size()); }
   /// Nodes ever filed per face (the paper's Fig. 4b).
@@ -54,6 +76,12 @@ class ApproachSphere {
   double radius_;
   std::vector<std::vector<int>> nodes_;  // per face: nodes not yet drawn
   std::vector<int> filed_, used_;
+  std::vector<int> attempts_, successes_, blocked_;
+  std::vector<double> reward_;           // per face: the sum of recorded rewards
+  std::vector<int> face_of_node_;        // node -> face (-1: not filed)
+  /// Takes a node from `face` (uniformly among its nodes), its use count up; the face leaves the
+  /// active list when it has no nodes left.
+  int takeNode(int face, std::mt19937_64& rng);
   std::vector<int> active_;              // faces with nodes left
   std::vector<int> active_pos_;          // face -> index in active_ (-1 if absent)
 };

@@ -154,7 +154,9 @@ json statsJson(const PlanStats& s) {
           {"nodes", s.nodes},                   {"collision_checks", s.collision_checks},
           {"approach_trajectories", s.approach_trajectories}, {"grasp_scores", s.grasp_scores},
           {"iterations", s.iterations},         {"quality_over_time", qot},
-          {"approach_sphere_counts", s.approach_sphere_counts}, {"extra", s.extra}};
+          {"approach_sphere_counts", s.approach_sphere_counts}, {"approach_sphere_attempts", s.approach_sphere_attempts},
+          {"approach_sphere_successes", s.approach_sphere_successes}, {"approach_sphere_blocked", s.approach_sphere_blocked},
+          {"extra", s.extra}};
 }
 
 PlanStats readStats(const Reader& s) {
@@ -178,10 +180,15 @@ PlanStats readStats(const Reader& s) {
     const Reader q = s.child("quality_over_time");
     for (std::size_t i = 0; i < q.size(); ++i) st.quality_over_time.emplace_back(q.at(i).at(0).number(), q.at(i).at(1).number());
   }
-  if (s.has("approach_sphere_counts")) {
-    const Reader c = s.child("approach_sphere_counts");
-    for (std::size_t i = 0; i < c.size(); ++i) st.approach_sphere_counts.push_back(static_cast<int>(c.at(i).count(2147483647.0)));
-  }
+  auto counts = [&](const char* k, std::vector<int>& out) {
+    if (!s.has(k)) return;
+    const Reader c = s.child(k);
+    for (std::size_t i = 0; i < c.size(); ++i) out.push_back(static_cast<int>(c.at(i).count(2147483647.0)));
+  };
+  counts("approach_sphere_counts", st.approach_sphere_counts);
+  counts("approach_sphere_attempts", st.approach_sphere_attempts);
+  counts("approach_sphere_successes", st.approach_sphere_successes);
+  counts("approach_sphere_blocked", st.approach_sphere_blocked);
   if (s.has("extra")) {
     const Reader e = s.child("extra");
     if (!e.j.is_object()) e.fail("expected an object of numbers");

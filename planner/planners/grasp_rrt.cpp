@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <algorithm>
 #include <optional>
 
 #include "collision/collision_world.h"
@@ -50,6 +51,14 @@ struct GraspRrt::Impl {
     lower_ = group_.gather(scene_->robot->model.samplingLower(q0_));
     upper_ = group_.gather(scene_->robot->model.samplingUpper(q0_));
     addNode(group_.gather(q0_), -1, false);
+    if (o.approach_rule == ApproachRule::kLearned && scene_->object.mesh && o.surface_samples > 0) {
+      std::mt19937_64 sampler(0x5eedu);  // fixed: the candidates are part of the scene, not of the run
+      surface_ = sampleSurfaceUniform(*scene_->object.mesh, o.surface_samples, sampler);
+      for (SurfacePoint& sp : surface_) {
+        sp.p = scene_->object.X_WO * sp.p;
+        sp.n = scene_->object.X_WO.linear() * sp.n;
+      }
+    }
   }
 
   bool step() {
@@ -100,21 +109,68 @@ struct GraspRrt::Impl {
     }
   }
 
+  /// True if the straight way from p to the target (a box corridor_half_width wide, ending
+  /// corridor_standoff short of it) touches no obstacle.
+  bool corridorOpen(const Eigen::Vector3d& p, const Eigen::Vector3d& target) const {
+    const Eigen::Vector3d d = target - p;
+    const double length = d.norm() - o_.corridor_standoff;
+    if (length <= 1e-6) return true;  // already at the object: nothing in between to test
+    const Eigen::Vector3d u = d.normalized();
+    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+    X.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitX(), u).toRotationMatrix();
+    X.translation() = p + 0.5 * length * u;
+    return !world_.boxHitsEnvironment(X, Eigen::Vector3d(0.5 * length, o_.corridor_half_width, o_.corridor_half_width));
+  }
+
+  /// The learned rule's target for a node: the closest surface point if its corridor is open,
+  /// else the nearest surface sample facing the node with an open corridor; none if all are blocked.
+  std::optional<Eigen::Vector3d> openTarget(const Eigen::Vector3d& p) {
+    const Eigen::Vector3d closest = world_.closestObjectPoint(p).p_W;
+    if (corridorOpen(p, closest)) return closest;
+    std::vector<std::pair<double, int>> facing;
+    for (int i = 0; i < static_cast<int>(surface_.size()); ++i)
+      if (surface_[i].n.dot(p - surface_[i].p) > 0.0) facing.emplace_back((p - surface_[i].p).squaredNorm(), i);
+    const std::size_t k = std::min<std::size_t>(facing.size(), static_cast<std::size_t>(std::max(o_.retarget_candidates, 0)));
+    std::partial_sort(facing.begin(), facing.begin() + static_cast<std::ptrdiff_t>(k), facing.end());
+    for (std::size_t i = 0; i < k; ++i)
+      if (corridorOpen(p, surface_[facing[i].second].p)) {
+        stats_.extra["approach_retargeted"] += 1;
+        return surface_[facing[i].second].p;
+      }
+    return std::nullopt;
+  }
+
+  /// The node and target of a grasp attempt by the options' rule; node -1 when there is none.
+  std::pair<int, Eigen::Vector3d> attemptNode() {
+    if (o_.approach_rule == ApproachRule::kPaper) {
+      const int node = sphere_.draw(rng_);
+      if (node < 0) return {-1, Eigen::Vector3d::Zero()};
+      return {node, world_.closestObjectPoint(tree_.node(node).X_WG.translation()).p_W};
+    }
+    for (int k = 0; k < std::max(o_.approach_draws, 1); ++k) {
+      const int node = sphere_.drawLearned(rng_, o_.approach_floor);
+      if (node < 0) break;
+      if (auto target = openTarget(tree_.node(node).X_WG.translation())) return {node, *target};
+      sphere_.record(sphere_.faceOfNode(node), 0.0, false, true);
+      stats_.extra["approach_blocked_at_start"] += 1;
+    }
+    return {-1, Eigen::Vector3d::Zero()};
+  }
+
   /// One grasp attempt: node from the ApproachSphere, target pose, approach, close, score.
   /// True if the grasp is accepted.
   bool graspAttempt() {
     const auto t_start = Clock::now();
-    const int node = sphere_.draw(rng_);
+    const auto [node, target] = attemptNode();
     if (node < 0) {
-      // Nothing near the object yet: grow the tree instead.
+      // Nothing near the object yet (or nothing with an open way to it): grow the tree instead.
       extendRandomly();
       stats_.rrt_time_s += seconds(t_start, Clock::now());
       return false;
     }
     ++stats_.approach_trajectories;
     const TreeNode& n = tree_.node(node);
-    const auto surface = world_.closestObjectPoint(n.X_WG.translation());
-    const Eigen::Isometry3d X_WT = graspingPose(n.X_WG, hand_.approach_G, surface.p_W);
+    const Eigen::Isometry3d X_WT = graspingPose(n.X_WG, hand_.approach_G, target);
     const ApproachResult approach = approachTarget(*validator_, hand_.gcp_frame, n.q, X_WT, o_.approach);
     stats_.extra[std::string("approach_") + toString(approach.status)] += 1;
     // The approach configurations join the tree (and the ApproachSphere).
@@ -126,6 +182,13 @@ struct GraspRrt::Impl {
     // last valid node is the grasping pose that gets evaluated.
     const bool accepted = scoreGrasp(last);
     stats_.score_time_s += seconds(t_score, Clock::now());
+    // The face learns from how close the grasp came: a candidate (force closure, or the lift
+    // criterion's pass) counts whole, enough contacts without it a quarter. Contacts alone
+    // would teach a face whose grasps touch the object but never hold it (measured behind the
+    // board of compare_obstacle: 219 and 489 grasps with enough contacts, one in force closure).
+    const bool blocked = approach.status == ApproachStatus::Collision && last_contacts_ == 0;
+    const double reward = last_candidate_ ? 1.0 : last_contacts_ >= o_.evaluation.min_contacts ? 0.25 : 0.0;
+    sphere_.record(sphere_.faceOfNode(node), reward, last_candidate_, blocked);
     return accepted;
   }
 
@@ -136,10 +199,12 @@ struct GraspRrt::Impl {
     g.found_at_s = seconds(t0_, Clock::now());
     g.closing = closeHand(world_, hand_, validator_->fullConfiguration(tree_.node(node).q), o_.closing);
     const int contacts = static_cast<int>(g.closing.contacts.size());
+    last_contacts_ = contacts;
     stats_.extra["contacts_total"] += contacts;
     if (contacts >= o_.evaluation.min_contacts) stats_.extra["scores_with_enough_contacts"] += 1;
     g.score = acceptance_({g.closing, [&] { return evaluator_.score(hand_, g.closing.q, g.closing.contacts); },
                            [&] { return pathPassesSolutionCheck(node); }});
+    last_candidate_ = g.score.candidate;
     if (g.score.candidate) stats_.extra[lift() ? "lift_candidate_grasps" : "force_closure_grasps"] += 1;
     if (g.score.accepted) {
       stats_.extra["accepted_grasps"] += 1;
@@ -201,6 +266,9 @@ struct GraspRrt::Impl {
     s.nodes = tree_.size();
     s.collision_checks = world_.checkCount();
     s.approach_sphere_counts = sphere_.filedCounts();
+    s.approach_sphere_attempts = sphere_.attemptCounts();
+    s.approach_sphere_successes = sphere_.successCounts();
+    s.approach_sphere_blocked = sphere_.blockedCounts();
     return s;
   }
 
@@ -214,7 +282,7 @@ struct GraspRrt::Impl {
                     {"cone_sides", o_.evaluation.cone_sides}, {"edge_resolution_m", o_.edge_resolution_m},
                     {"solution_resolution_m", o_.solution_resolution_m},
                     {"extend_step", o_.extend_step}, {"sphere_radius", o_.sphere_radius},
-                    {"sphere_faces", sphere_.faceCount()}, {"approach_max_translation", o_.approach.max_translation},
+                    {"sphere_faces", sphere_.faceCount()}, {"approach_learned", o_.approach_rule == ApproachRule::kLearned ? 1.0 : 0.0}, {"approach_max_translation", o_.approach.max_translation},
                     {"approach_max_rotation", o_.approach.max_rotation}, {"closing_step", o_.closing.step},
                     {"epsilon_ows", evaluator_.epsilonOws()}};
     if (lift()) recordLiftOptions(o_.evaluation.lift, plan.options);
@@ -265,6 +333,9 @@ struct GraspRrt::Impl {
   std::optional<FoundGrasp> last_accepted_;
   PlanStats stats_;
   PlanSearch search_;
+  std::vector<SurfacePoint> surface_;  // the learned rule's candidate targets (world frame)
+  int last_contacts_ = 0;              // contacts of the last scored grasp
+  bool last_candidate_ = false;        // whether it was a candidate (GraspScore::candidate)
 };
 
 GraspScore acceptEvaluatedGraspOnACheckedPath(const GraspUnderTest& grasp) {
@@ -288,6 +359,20 @@ const std::string& GraspRrt::preshapeName() const { return impl_->hand_.preshape
 const Eigen::VectorXd& GraspRrt::startConfiguration() const { return impl_->q0_; }
 PlanStats GraspRrt::stats() const { return impl_->stats(); }
 
+const char* toString(ApproachRule rule) {
+  switch (rule) {
+    case ApproachRule::kPaper: return "paper";
+    case ApproachRule::kLearned: return "learned";
+  }
+  return "?";
+}
+
+ApproachRule approachRuleFromName(const std::string& name, const std::string& where) {
+  for (ApproachRule r : {ApproachRule::kPaper, ApproachRule::kLearned})
+    if (name == toString(r)) return r;
+  throw Error(where, "unknown approach rule '" + name + "' (paper, learned)");
+}
+
 Termination GraspRrtOptions::searchTermination() const {
   Termination t = termination;
   if (anytime_s > 0.0) t.timeout_s = anytime_s;
@@ -303,6 +388,12 @@ void GraspRrtOptions::validate() const {
   if (evaluation.min_contacts < 2) throw Error("evaluation.min_contacts", "must be at least 2");
   requireInRange("edge_resolution_m", edge_resolution_m, 1e-4, 1.0);
   requireInRange("solution_resolution_m", solution_resolution_m, 1e-4, 1.0);
+  requireInRange("approach_floor", approach_floor, 0.0, 1.0);
+  if (approach_draws < 1) throw Error("approach_draws", "must be at least 1");
+  requireInRange("corridor_half_width", corridor_half_width, 0.0, 0.5);
+  requireInRange("corridor_standoff", corridor_standoff, 0.0, 0.5);
+  if (surface_samples < 0 || surface_samples > 100000) throw Error("surface_samples", "must lie in [0, 100000]");
+  if (retarget_candidates < 0) throw Error("retarget_candidates", "must be >= 0");
 }
 
 Plan planGraspRrt(std::shared_ptr<const Scene> scene, const GraspRrtOptions& options, std::uint64_t seed) {

@@ -36,6 +36,27 @@
 
 namespace graspsim {
 
+/// How a grasp attempt picks its tree node and its target on the object.
+enum class ApproachRule {
+  /// The paper's (Alg. 2-3), the default: a node from the least used of a few random
+  /// ApproachSphere faces, aimed at the object surface point closest to its GCP.
+  kPaper,
+  /// The face is drawn by what earlier attempts from it came to (ApproachSphere::drawLearned:
+  /// Thompson sampling with a floor of paper draws; a candidate grasp rewards its face fully,
+  /// enough contacts without one a quarter), and the target must be reachable in a straight
+  /// line: the closest surface point if the corridor from the GCP to it is free of obstacles,
+  /// else the nearest surface sample facing the GCP whose corridor is free. A node with no open
+  /// target is set aside without an approach (its face learns that it was blocked) and another
+  /// is drawn. Measured on compare_obstacle (seeds 1-20, 30 s): mean 4.3 s against the paper's
+  /// 3.3 s, median 0.87 s against 2.1 s, with a heavier tail; with a 5 cm corridor mean 2.9 s,
+  /// median 1.7 s. Not yet the default: the clutter rows need more than this (the note of the
+  /// clutter issue has the figures).
+  kLearned,
+};
+const char* toString(ApproachRule rule);  ///< "paper", "learned"
+/// The rule named by toString; throws Error(where, ...) for another name.
+ApproachRule approachRuleFromName(const std::string& name, const std::string& where);
+
 struct GraspRrtOptions {
   std::string hand;                  ///< "" = the scene task's (first) hand
   std::string group;                 ///< "" = the scene's group for that hand
@@ -57,6 +78,13 @@ struct GraspRrtOptions {
   double sphere_radius = 0.6;        ///< m: nodes whose GCP lies within this of the object join the ApproachSphere
   int sphere_subdivisions = 2;       ///< 20 * 4^2 = 320 faces
   bool record_search = false;        ///< keep tree and approach edges in the plan (for pictures)
+  ApproachRule approach_rule = ApproachRule::kPaper;
+  double approach_floor = 0.1;       ///< learned: the share of draws made by the paper's rule, in [0, 1]
+  int approach_draws = 8;            ///< learned: nodes tried for an open target before the attempt becomes an RRT step
+  double corridor_half_width = 0.01; ///< m: the straight way from the GCP to a target is this box, free of obstacles
+  double corridor_standoff = 0.02;   ///< m: the corridor ends this short of the target (the object's support is near it)
+  int surface_samples = 256;         ///< learned: candidate targets, area-uniform on the object (fixed seed)
+  int retarget_candidates = 6;       ///< learned: surface samples tried, nearest first, when the closest point is blocked
   ApproachOptions approach;
   HandClosingOptions closing;
   GraspEvaluationOptions evaluation;

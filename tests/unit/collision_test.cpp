@@ -81,6 +81,19 @@ TEST(CollisionWorld, ChecksNameTheFirstCollidingPair) {
   EXPECT_EQ(world.check(q2(NAN)).kind, CollisionKind::NotFinite);
 }
 
+// A free-space box against the environment (the learned approach's corridor): through the wall
+// it hits, beside it it does not; the object is not an obstacle.
+TEST(CollisionWorld, BoxHitsEnvironmentSeesTheBodiesButNotTheObject) {
+  CollisionWorld world(loadBarScene(false));
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.translation() = Eigen::Vector3d(-0.45, 0.0, 0.0);  // inside the wall's x span [-0.5, -0.4]
+  EXPECT_TRUE(world.boxHitsEnvironment(X, Eigen::Vector3d(0.2, 0.01, 0.01)));
+  X.translation() = Eigen::Vector3d(-0.3, 0.0, 0.0);  // reaches x = -0.39: 1 cm short of it
+  EXPECT_FALSE(world.boxHitsEnvironment(X, Eigen::Vector3d(0.09, 0.01, 0.01)));
+  X.translation() = Eigen::Vector3d(0.0, 0.6, 0.0);  // at the can (+y, surface at 0.55)
+  EXPECT_FALSE(world.boxHitsEnvironment(X, Eigen::Vector3d(0.05, 0.05, 0.05)));
+}
+
 /// One joint changed by setJointValue gives exactly the poses (and the answers) of a full
 /// setConfiguration, also with floating links, whose offset sits on top of the kinematics.
 TEST(CollisionWorld, SetJointValueMatchesAFullUpdate) {

@@ -9,6 +9,7 @@
 #include <stop_token>
 
 #include "collision/collision_world.h"
+#include "core/error.h"
 #include "motion/motion_validator.h"
 #include "planners/grasp_rrt.h"
 #include "scene/scene.h"
@@ -92,6 +93,34 @@ TEST(GraspRrtContract, SameSeedSamePlan) {
   EXPECT_EQ(a.grasp.quality, b.grasp.quality);
   EXPECT_EQ(a.stats.nodes, b.stats.nodes);
   EXPECT_EQ(a.stats.approach_sphere_counts, b.stats.approach_sphere_counts);
+}
+
+// The learned approach rule keeps the planner's contract: within a budget it plans (the same
+// plan for the same seed), and its record adds up: every recorded attempt is an approach or a
+// node set aside because every way to the object was blocked.
+TEST(GraspRrtContract, LearnedApproachKeepsTheContractAndItsRecordAddsUp) {
+  const auto scene = loadScene(sourcePath("scenes/compare_obstacle.yaml"));
+  GraspRrtOptions o = budget(20000);
+  o.approach_rule = ApproachRule::kLearned;
+  const Plan a = planGraspRrt(scene, o, 3), b = planGraspRrt(scene, o, 3);
+  expectValidPlan(scene, a);
+  ASSERT_EQ(a.arms[0].path.size(), b.arms[0].path.size());
+  for (std::size_t i = 0; i < a.arms[0].path.size(); ++i) EXPECT_EQ(a.arms[0].path[i], b.arms[0].path[i]);
+  EXPECT_EQ(a.stats.approach_sphere_attempts, b.stats.approach_sphere_attempts);
+  long attempts = 0, successes = 0, blocked = 0;
+  for (std::size_t f = 0; f < a.stats.approach_sphere_attempts.size(); ++f) {
+    attempts += a.stats.approach_sphere_attempts[f];
+    successes += a.stats.approach_sphere_successes[f];
+    blocked += a.stats.approach_sphere_blocked[f];
+    EXPECT_LE(a.stats.approach_sphere_successes[f] + a.stats.approach_sphere_blocked[f], a.stats.approach_sphere_attempts[f]);
+  }
+  const auto extra = [&](const char* k) { return a.stats.extra.count(k) ? a.stats.extra.at(k) : 0.0; };
+  EXPECT_EQ(attempts, a.stats.approach_trajectories + static_cast<long>(extra("approach_blocked_at_start")));
+  EXPECT_GE(successes, 1);  // the accepted grasp's face
+  EXPECT_GE(blocked, static_cast<long>(extra("approach_blocked_at_start")));
+  EXPECT_GT(extra("approach_blocked_at_start"), 0.0) << "the board blocks some straight ways";
+  EXPECT_THROW(approachRuleFromName("magic", "--approach"), Error);
+  EXPECT_EQ(approachRuleFromName(toString(ApproachRule::kLearned), "x"), ApproachRule::kLearned);
 }
 
 // One termination for every planner: its checks name the fields, and an external stop ends a

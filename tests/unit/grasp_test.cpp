@@ -59,6 +59,47 @@ TEST(ApproachSphere, DrawsFacesUniformlyOnALopsidedTree) {
   EXPECT_EQ(sphere.file(id, Eigen::Vector3d(20, 0, 0)), -1);
 }
 
+// The learning draw follows the recorded outcomes: of two faces with plenty of nodes, the one
+// whose attempts succeeded is drawn almost always (Beta(21, 1) against Beta(1, 21): the other
+// wins a probe pair with probability ~1e-12), a floor of paper draws still reaches the other,
+// and a floor of 1 is the paper's rule alone.
+TEST(ApproachSphere, LearnedDrawFollowsTheOutcomesAndKeepsAFloor) {
+  auto twoFaces = [] {
+    ApproachSphere sphere(Eigen::Vector3d::Zero(), 10.0, 2);
+    const GeodesicSphere& g = sphere.sphere();
+    for (int k = 0; k < 400; ++k) sphere.file(k, g.centroids[k < 200 ? 0 : 100] * 2.0);
+    return sphere;
+  };
+  ApproachSphere sphere = twoFaces();
+  const int good = sphere.faceOfNode(0), bad = sphere.faceOfNode(200);
+  ASSERT_NE(good, bad);
+  for (int k = 0; k < 20; ++k) {
+    sphere.record(good, 1.0, true);
+    sphere.record(bad, 0.0, false, true);
+  }
+  EXPECT_EQ(sphere.attemptCounts()[good], 20);
+  EXPECT_EQ(sphere.successCounts()[good], 20);
+  EXPECT_EQ(sphere.blockedCounts()[bad], 20);
+  std::mt19937_64 rng(3);
+  int from_good = 0;
+  for (int k = 0; k < 100; ++k) from_good += sphere.faceOfNode(sphere.drawLearned(rng, 0.0)) == good;
+  EXPECT_EQ(from_good, 100);
+  // With a floor of one half, half the draws are the paper's (least used first: the bad face,
+  // whose use count is 0, wins those until the counts even out).
+  int from_bad = 0;
+  for (int k = 0; k < 40; ++k) from_bad += sphere.faceOfNode(sphere.drawLearned(rng, 0.5)) == bad;
+  EXPECT_GT(from_bad, 5);
+  EXPECT_LT(from_bad, 35);
+  // A floor of 1 ignores the outcomes: the paper's least-used rule alternates the two faces
+  // however one-sided their records are.
+  ApproachSphere fresh = twoFaces();
+  for (int k = 0; k < 20; ++k) fresh.record(good, 1.0, true);
+  std::vector<int> per_face(fresh.faceCount(), 0);
+  for (int k = 0; k < 20; ++k) ++per_face[fresh.faceOfNode(fresh.drawLearned(rng, 1.0))];
+  EXPECT_NEAR(per_face[good], 10, 1);
+  EXPECT_NEAR(per_face[bad], 10, 1);
+}
+
 TEST(MotionValidator, SweptRadiusBoundsEveryLinkMotion) {
   const auto scene = loadScene(sourcePath("scenes/reference_can.yaml"));
   CollisionWorld world(scene);

@@ -97,6 +97,7 @@ int runTable2Suite(const Table2Options& o) {
           GraspRrtOptions g;
           g.termination.timeout_s = o.timeout;
           g.grasp_probability = o.grasp_probability;
+          g.approach_rule = o.approach;
           plan = planGraspRrt(scene, g, seed);
         } else {
           GraspRrtOptions common;
@@ -151,7 +152,7 @@ int runTable2Suite(const Table2Options& o) {
 
   std::cout << "Table II: RRT (stepwise), IK-RRT and Grasp-RRT, " << o.runs << " runs each, seeds " << o.seed << ".."
             << o.seed + o.runs - 1 << ", time-out " << o.timeout << " s per query, Grasp-RRT grasp probability "
-            << o.grasp_probability << "; means over the solved runs\n";
+            << o.grasp_probability << ", approach " << toString(o.approach) << "; means over the solved runs\n";
   std::cout << "collision sets: "
             << (o.collision_sets == "paper" ? "the authors' (scenes/*_paper_sets.yaml: only the moving arm against the body)"
                                             : "full (every link pair the hand description does not allow)")

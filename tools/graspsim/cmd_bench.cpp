@@ -20,6 +20,7 @@
 
 #include "bench_table2.h"
 #include "bimanual_cli.h"
+#include "approach_option.h"
 #include "cli_util.h"
 #include "commands.h"
 #include "core/error.h"
@@ -38,6 +39,7 @@ struct BenchOptions {
   double timeout = 10.0, min_quality = 0.0, grasp_probability = 0.1;
   BimanualPlanArgs bimanual;
   std::string criterion = "force-closure";
+  ApproachRule approach = ApproachRule::kPaper;
 };
 
 std::string resolveScene(const std::string& s) {
@@ -64,6 +66,7 @@ int runBench(const BenchOptions& o) {
     t.ompl_log = o.ompl_log;
     t.reachability_samples = o.reachability_samples;
     t.grasp_probability = o.grasp_probability;
+    t.approach = o.approach;
     t.collision_sets = o.collision_sets;
     return runTable2Suite(t);
   }
@@ -86,6 +89,7 @@ int runBench(const BenchOptions& o) {
   rrt.evaluation.min_quality = o.min_quality;
   rrt.evaluation.criterion = parseGraspCriterion(o.criterion, "--criterion");
   rrt.grasp_probability = o.grasp_probability;
+  rrt.approach_rule = o.approach;
   const bool bimanual = useBimanualPlanner("grasp-rrt", *scene, o.hand);
   const bool tty = isatty(STDERR_FILENO);
   std::vector<double> total, t_rrt, t_app, t_score, n_app, n_score, quality;
@@ -126,7 +130,7 @@ int runBench(const BenchOptions& o) {
   std::cout << std::fixed << std::setprecision(3);
   std::cout << (bimanual ? "Bimanual Grasp-RRT on " : "Grasp-RRT on ") << scene->name << " (hand "
             << (bimanual ? std::string("both") : o.hand.empty() ? scene->task.hands.front() : o.hand)
-            << ", min quality " << o.min_quality << (o.criterion == "lift" ? ", criterion lift" : "") << ", grasp probability " << o.grasp_probability << ", time-out "
+            << ", min quality " << o.min_quality << (o.criterion == "lift" ? ", criterion lift" : "") << ", grasp probability " << o.grasp_probability << ", approach " << toString(o.approach) << ", time-out "
             << o.timeout << " s, seeds " << o.seed << ".."
             << o.seed + o.runs - 1 << ")\n";
   if (bimanual) std::cout << bimanualSettings(*scene, o.bimanual) << '\n';
@@ -167,6 +171,7 @@ void addBenchCommand(CLI::App& root, int& exit_code) {
       ->capture_default_str();
   sub->add_option("--grasp-probability", o->grasp_probability,
                   "Grasp-RRT: probability of a grasp attempt per iteration (the authors' 0.1)")->capture_default_str();
+  addApproachOption(*sub, o->approach);
   sub->add_option("--out", o->out, "Write one JSON object per run to this file");
   addBimanualOptions(*sub, o->bimanual);
   sub->callback([o, timeout, &exit_code] {

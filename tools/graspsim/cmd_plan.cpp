@@ -10,6 +10,7 @@
 #include <iostream>
 #include <memory>
 
+#include "approach_option.h"
 #include "cli_util.h"
 #include "baseline_cli.h"
 #include "bimanual_cli.h"
@@ -87,6 +88,7 @@ void addPlanCommand(CLI::App& root, int& exit_code) {
       ->capture_default_str();
   sub->add_option("--edge-resolution", o->request.rrt.edge_resolution_m, "Edge check spacing: metres of robot motion")
       ->capture_default_str();
+  addApproachOption(*sub, o->request.rrt.approach_rule);
   addBaselinePlanOptions(sub, o->request.baseline);
   sub->add_flag("--save-search", o->request.rrt.record_search, "Record the tree and approach edges in the plan (for render)");
   sub->add_flag("--quiet", o->quiet, "No summary line on stderr");

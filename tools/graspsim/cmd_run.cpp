@@ -14,6 +14,7 @@
 
 #include "planners/plan_request.h"
 #include "commands.h"
+#include "approach_option.h"
 #include "cli_util.h"
 #include "core/error.h"
 #include "core/text_file.h"
@@ -38,6 +39,7 @@ struct RunOptions {
   std::string criterion = "force-closure";
   std::string squeeze = toString(LiftTestOptions{}.squeeze);
   bool full_hold = false;
+  ApproachRule approach = ApproachRule::kPaper;
 };
 
 /// The plan in one picture: the grasp with tree, approach movements, paths, friction cones and
@@ -63,6 +65,7 @@ int runRun(const RunOptions& o) {
   rrt.termination.max_iterations = o.iterations;
   rrt.evaluation.min_quality = o.min_quality;
   rrt.evaluation.criterion = parseGraspCriterion(o.criterion, "--criterion");
+  rrt.approach_rule = o.approach;
   rrt.validate();  // before the scene is read: usage mistakes fail fast
   const SqueezeMode squeeze = squeezeModeFromName(o.squeeze, "--squeeze");
   checkFrameOutput(o.frames);
@@ -126,6 +129,7 @@ void addRunCommand(CLI::App& root, int& exit_code) {
   sub->add_option("--out", o->out, "Output directory")->capture_default_str();
   addSqueezeOption(*sub, o->squeeze);
   addFullHoldOption(*sub, o->full_hold);
+  addApproachOption(*sub, o->approach);
   addFrameOptions(*sub, o->frames);
   sub->add_option("--summary", o->summary, "Render the plan with its search overlays into FILE.png");
   sub->callback([o, &exit_code] { exit_code = runRun(*o); });

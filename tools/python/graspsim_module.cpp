@@ -379,8 +379,9 @@ PYBIND11_MODULE(_graspsim, m) {
          const std::string& preshape, double anytime, double grasp_probability, double edge_resolution,
          std::optional<int> min_contacts, bool save_search, bool deterministic, bool single_hand_force_closure,
          int min_contacts_per_hand, const std::string& grasps, const std::string& reachability, int grasp_count,
-         double ik_probability) {
+         double ik_probability, const std::string& approach) {
         PlanRequest r;
+        r.rrt.approach_rule = approachRuleFromName(approach, "--approach");
         r.planner = planner;
         r.seed = seed;
         r.rrt.termination.timeout_s = timeout;
@@ -413,7 +414,7 @@ PYBIND11_MODULE(_graspsim, m) {
       py::arg("min_quality"), py::arg("hand"), py::arg("group"), py::arg("preshape"), py::arg("anytime"),
       py::arg("grasp_probability"), py::arg("edge_resolution"), py::arg("min_contacts"), py::arg("save_search"),
       py::arg("deterministic"), py::arg("single_hand_force_closure"), py::arg("min_contacts_per_hand"), py::arg("grasps"),
-      py::arg("reachability"), py::arg("grasp_count"), py::arg("ik_probability"));
+      py::arg("reachability"), py::arg("grasp_count"), py::arg("ik_probability"), py::arg("approach"));
 
   m.def(
       "validate",
