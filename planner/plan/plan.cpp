@@ -11,6 +11,14 @@
 
 namespace graspsim {
 
+const char* toString(PlanStatus status) {
+  switch (status) {
+    case PlanStatus::kSuccess: return "success";
+    case PlanStatus::kTimeout: return "timeout";
+  }
+  return "?";
+}
+
 using nlohmann::json;
 
 namespace {
@@ -276,7 +284,7 @@ void checkGraspCopies(const Plan& plan, const std::string& where) {
 std::string planToJson(const Plan& plan) {
   json j;
   j["format"] = Plan::kFormat;
-  j["status"] = plan.status;
+  j["status"] = toString(plan.status);
   j["scene"] = plan.scene;
   j["planner"] = plan.planner;
   j["seed"] = plan.seed;
@@ -325,8 +333,10 @@ Plan planFromJson(const std::string& text, const std::string& where) {
   const double format = r.child("format").number();
   if (format != Plan::kFormat) r.child("format").fail("unsupported plan format");
   Plan p;
-  p.status = r.child("status").string();
-  if (p.status != "success" && p.status != "timeout") r.child("status").fail("expected success or timeout");
+  const std::string status = r.child("status").string();
+  if (status != toString(PlanStatus::kSuccess) && status != toString(PlanStatus::kTimeout))
+    r.child("status").fail("expected success or timeout");
+  p.status = status == toString(PlanStatus::kSuccess) ? PlanStatus::kSuccess : PlanStatus::kTimeout;
   p.scene = r.child("scene").string();
   if (r.has("planner")) p.planner = r.child("planner").string();
   p.seed = r.child("seed").seed();

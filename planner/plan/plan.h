@@ -82,9 +82,13 @@ struct PlanSearch {
   bool empty() const { return tree_edges.empty() && approach_edges.empty(); }
 };
 
+/// Whether the planner found a grasp within its budget (a time-out is an outcome, not an error).
+enum class PlanStatus { kSuccess, kTimeout };
+const char* toString(PlanStatus status);  ///< "success", "timeout" (the plan file's words)
+
 struct Plan {
   static constexpr int kFormat = 1;
-  std::string status = "timeout";  ///< "success" or "timeout"
+  PlanStatus status = PlanStatus::kTimeout;
   std::string scene;               ///< scene file
   std::string planner = "grasp-rrt";
   unsigned long long seed = 0;
@@ -95,7 +99,7 @@ struct Plan {
   std::map<std::string, PlanStats> hand_stats;  ///< bimanual: each side's own figures, by hand (JSON stats.hands)
   PlanSearch search;
 
-  bool success() const { return status == "success"; }
+  bool success() const { return status == PlanStatus::kSuccess; }
 };
 
 /// The closed finger values of arm `i`, as every reader takes them: the arm's own grasp, else

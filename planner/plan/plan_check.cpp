@@ -20,8 +20,8 @@ std::string fmt(double v) { return messageNumber(v); }
 
 void checkPlanForScene(const Scene& scene, const Plan& plan, const std::string& where, PlanRequirement requirement) {
   const bool replay = requirement == PlanRequirement::Success;
-  if (replay && plan.status != "success")
-    throw Error(where, "status: the plan is '" + plan.status + "', there is no grasp to simulate");
+  if (replay && !plan.success())
+    throw Error(where, std::string("status: the plan is '") + toString(plan.status) + "', there is no grasp to simulate");
   if (!plan.scene.empty()) {
     const std::string ps = stemOf(plan.scene);
     if (ps != scene.name && ps != stemOf(scene.source))

@@ -26,7 +26,7 @@ std::vector<std::string> planProblems(const std::shared_ptr<const Scene>& scene_
   CollisionWorld world(scene_ptr);
   const CollisionReport start = world.check(scene.q_start);
   if (!start.valid) problems.push_back("start configuration: " + start.describe());
-  if (!plan.success()) problems.push_back("plan status is '" + plan.status + "'");
+  if (!plan.success()) problems.push_back(std::string("plan status is '") + toString(plan.status) + "'");
   for (std::size_t k = 0; k < plan.arms.size(); ++k) {
     const PlanArm& arm = plan.arms[k];
     const MatchedArm matched = matchArm(scene, plan, k, plan_file);

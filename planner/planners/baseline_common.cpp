@@ -134,12 +134,12 @@ Plan BaselineContext::buildPlan(const std::string& planner, const GraspGoal* goa
   const RobotModel& m = scene->robot->model;
   arm.joint_names = jointNames(m, group);
   if (goal && goal->grasp >= 0 && !path.empty()) {
-    plan.status = "success";
+    plan.status = PlanStatus::kSuccess;
     arm.path = path;
     arm.pruned_path = pruned_path;
     arm.grasp = recordGrasp(m, hand, hand.preshapes[preshape].name, goal->closing, goal->score);
   } else {
-    plan.status = "timeout";
+    plan.status = PlanStatus::kTimeout;
     arm.grasp.hand = hand.name;
   }
   setSingleArm(plan, std::move(arm));

@@ -349,7 +349,7 @@ Plan bimanualPlan(const Scene& scene, const BimanualGraspRrtOptions& o, const Bi
                   {"epsilon_ows", finder.evaluator().epsilonOws()}};
   if (evaluation.criterion == GraspCriterion::kLift) recordLiftOptions(evaluation.lift, plan.options);
   const RobotModel& m = scene.robot->model;
-  plan.status = pair ? "success" : "timeout";
+  plan.status = pair ? PlanStatus::kSuccess : PlanStatus::kTimeout;
   plan.grasp.hand = "both";
   for (int k = 0; k < 2; ++k) {
     const GraspRrt& s = *sides[static_cast<std::size_t>(k)];

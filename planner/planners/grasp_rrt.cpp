@@ -291,7 +291,7 @@ struct GraspRrt::Impl {
     arm.group = group_.name;
     arm.joint_names = jointNames(scene_->robot->model, group_);
     if (best_.node >= 0 && best_.score.accepted) {
-      plan.status = "success";
+      plan.status = PlanStatus::kSuccess;
       arm.path = tree_.pathTo(best_.node);
       const auto t_prune = Clock::now();
       arm.pruned_path = prune(arm.path);
@@ -299,7 +299,7 @@ struct GraspRrt::Impl {
       arm.grasp = recordGrasp(scene_->robot->model, hand_, hand_.preshapes[preshape_].name, best_.closing, best_.score);
       arm.grasp.lift_margin = best_.score.lift_margin;
     } else {
-      plan.status = "timeout";
+      plan.status = PlanStatus::kTimeout;
       arm.grasp.hand = hand_.name;
     }
     setSingleArm(plan, std::move(arm));

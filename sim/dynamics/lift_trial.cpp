@@ -576,7 +576,7 @@ bool LiftTrial::shake() {
 LiftVerdict LiftTrial::verdict() {
   LiftVerdict& v = v_;
   const double lift = scene_.task.lift_height;
-  v.status = toString(sim_->status());
+  v.status = sim_->status();
   v.final_object_pose = sim_->objectPose();
   v.rise_m = v.final_object_pose.translation().z() - z_obj_lift0_;
   v.max_penetration_m = sim_->stats().max_penetration;
@@ -601,10 +601,10 @@ void classifyLiftOutcome(LiftVerdict& v, const LiftTestOptions& opt, double lift
       if (t0 <= t + 1e-12) name = n;
     return name;
   };
-  if (v.status != "ok") {
+  if (v.status != SimStatus::Ok) {
     v.failure = LiftFailure::SimulationFault;
     v.failed_phase = phase_now;
-    v.reason = "simulation fault: " + v.status + " in the " + phase_now;
+    v.reason = std::string("simulation fault: ") + toString(v.status) + " in the " + phase_now;
   } else if (v.max_penetration_m > opt.max_penetration) {
     v.failure = LiftFailure::SimulationFault;
     v.reason = "simulation fault: a contact penetrated " + fmt(v.max_penetration_m * 1e3) + " mm (bound " +
@@ -743,7 +743,7 @@ std::string verdictToJson(const LiftVerdict& v) {
   j["wall_time_s"] = v.wall_time_s;
   j["object_rest_s"] = v.object_rest_s;
   j["reason"] = v.reason;
-  j["status"] = v.status;
+  j["status"] = toString(v.status);
   j["grip_force_n"] = v.grip_force_n;
   j["hand_contacts"] = v.hand_contacts;
   j["failure"] = toString(v.failure);

@@ -165,7 +165,7 @@ struct LiftTestOptions {
   /// Called after every step with the simulation and the phase name (diagnostics; frames for
   /// rendering: LiftFrameRecorder, dynamics/lift_frames.h).
   std::function<void(const Simulation&, const std::string&)> observer;
-  // Verdict thresholds (issue 7).
+  // Verdict thresholds (the file comment says what each decides).
   double min_rise_fraction = 0.9;
   double max_slip = 0.02;           ///< m
   double max_rotation_deg = 10.0;
@@ -199,7 +199,7 @@ struct LiftVerdict {
   LiftFailure failure = LiftFailure::None;
   std::string failed_phase;   ///< the phase in which it failed ("" when held)
   std::string reason;         ///< "held", or why not ("object rose 0.001 m of 0.100 m", ...)
-  std::string status = "ok";  ///< SimStatus of the run
+  SimStatus status = SimStatus::Ok;  ///< how the simulation ended (JSON: toString)
   double rise_m = 0.0;        ///< object rise from the lift start to the end
   double slip_m = 0.0;        ///< max displacement relative to a hand during hold (+ shake), over the hands
   double rotation_deg = 0.0;  ///< max rotation relative to a hand during hold (+ shake), over the hands

@@ -136,7 +136,7 @@ void checkBothHandsRiseTogether() {
 void checkVerdict() {
   const LiftVerdict& v = heldRun().verdict;
   testing::Test::RecordProperty("verdict", verdictToJson(v));
-  EXPECT_EQ(v.status, "ok");
+  EXPECT_EQ(v.status, SimStatus::Ok);
   EXPECT_TRUE(v.held) << v.reason;
   EXPECT_GE(v.rise_m, 0.9 * wok().scene->task.lift_height);
   EXPECT_LT(v.slip_m, 0.02);

@@ -237,7 +237,7 @@ inline std::optional<Plan> makeGraspPlan(const std::shared_ptr<const Scene>& sce
 
   // 5. The plan.
   Plan plan;
-  plan.status = "success";
+  plan.status = PlanStatus::kSuccess;
   plan.scene = scene->source;
   plan.planner = "test-fixture";
   PlanArm arm;

@@ -62,7 +62,7 @@ LiftTestOptions shortHold() {
 TEST(LiftTest, PlannedGraspHolds) {
   const LiftVerdict& v = heldRun();
   RecordProperty("verdict", verdictToJson(v));
-  EXPECT_EQ(v.status, "ok");
+  EXPECT_EQ(v.status, SimStatus::Ok);
   EXPECT_TRUE(v.held) << v.reason;
   EXPECT_GE(v.rise_m, 0.9 * sprayBottle().scene->task.lift_height);
   EXPECT_LT(v.slip_m, 0.02);
@@ -217,7 +217,7 @@ TEST(LiftVerdictClassification, EachFailureByItsFirstRule) {
   deep.max_penetration_m = 0.014;  // reference_can seed 15 (measured)
   EXPECT_EQ(failure(deep), LiftFailure::SimulationFault) << "a fault even when the object stayed";
   LiftVerdict exploded = base();
-  exploded.status = "exploded";
+  exploded.status = SimStatus::Exploded;
   EXPECT_EQ(failure(exploded), LiftFailure::SimulationFault);
   LiftVerdict thrown = base();
   thrown.thrown_s = 5.3;
@@ -263,7 +263,7 @@ TEST(LiftTest, OneFingerDrops) {
     const LiftVerdict v = runLiftTest(*sprayBottle().scene, sprayBottle().plan, o);
     EXPECT_FALSE(v.held) << "finger " << finger << ": " << v.reason;
     EXPECT_LT(v.rise_m, 0.05) << "finger " << finger;
-    EXPECT_EQ(v.status, "ok") << "finger " << finger;
+    EXPECT_EQ(v.status, SimStatus::Ok) << "finger " << finger;
   }
 }
 
@@ -285,7 +285,7 @@ LiftVerdict expectDrawerCupStays(const std::string& plan_file) {
   const auto scene = loadScene(test::sourcePath("scenes/kitchen_drawer_cup.yaml"));
   const Plan plan = loadPlan(test::sourcePath("tests/physics/data/" + plan_file));
   const LiftVerdict v = runLiftTest(*scene, plan, shortHold());
-  EXPECT_EQ(v.status, "ok");
+  EXPECT_EQ(v.status, SimStatus::Ok);
   EXPECT_FALSE(v.held) << v.reason;
   EXPECT_LT(v.rise_m, 0.02);
   EXPECT_LT(v.max_penetration_m, 0.003);
@@ -409,7 +409,7 @@ TEST(LiftTest, RejectsPlansThatDoNotFitTheScene) {
   EXPECT_NE(message(finger).find("'Elbow_R' is not a finger joint"), std::string::npos) << message(finger);
 
   Plan timeout = f.plan;
-  timeout.status = "timeout";
+  timeout.status = PlanStatus::kTimeout;
   EXPECT_NE(message(timeout).find("status"), std::string::npos);
 }
 

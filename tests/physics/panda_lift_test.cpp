@@ -33,7 +33,7 @@ TEST(PandaLiftTest, PlannedPinchOfMugHolds) {
   const PandaFixture& f = mugPinch();
   const LiftVerdict v = runLiftTest(*f.scene, f.plan);
   RecordProperty("verdict", verdictToJson(v));
-  EXPECT_EQ(v.status, "ok");
+  EXPECT_EQ(v.status, SimStatus::Ok);
   EXPECT_TRUE(v.held) << v.reason;
   EXPECT_GE(v.rise_m, 0.9 * f.scene->task.lift_height);
   EXPECT_LT(v.slip_m, 0.02);
@@ -60,7 +60,7 @@ TEST(PandaLiftTest, OpenGripperDrops) {
   const LiftVerdict v = runLiftTest(*f.scene, f.plan, o);
   EXPECT_FALSE(v.held);
   EXPECT_LT(v.rise_m, 0.02);
-  EXPECT_EQ(v.status, "ok");
+  EXPECT_EQ(v.status, SimStatus::Ok);
 }
 
 // Below the Coulomb threshold: 1 N per pad gives at most 2 * 0.6 * 1 N = 1.2 N of friction

@@ -327,7 +327,7 @@ TEST(StepwiseRrt, APathThatFailsTheSolutionCheckIsPlannedAgain) {
     const Plan plan = planStepwiseRrt(compareFree(), o, seed);
     const auto it = plan.stats.extra.find("paths_failing_solution_check");
     if (it != plan.stats.extra.end()) failing += it->second;
-    if (plan.status != "success") continue;  // a budget may run out; what is returned must be valid
+    if (!plan.success()) continue;  // a budget may run out; what is returned must be valid
     ++solved;
     expectValidPlan(compareFree(), plan);
   }

@@ -275,7 +275,7 @@ TEST(BimanualGraspRrtContract, ABudgetTooSmallEndsInATimeoutPlan) {
   const auto s = scene("sideboard_wok");
   for (const bool deterministic : {true, false}) {
     const Plan p = planBimanualGraspRrt(s, budget(20, deterministic), 1);
-    EXPECT_EQ(p.status, "timeout");
+    EXPECT_EQ(p.status, PlanStatus::kTimeout);
     ASSERT_EQ(p.arms.size(), 2u);
     EXPECT_TRUE(p.arms[0].pruned_path.empty());
     EXPECT_EQ(p.stats.iterations, 40);

@@ -148,7 +148,7 @@ TEST(Termination, ChecksNameTheFieldsAndAStopEndsTheSearch) {
   o.termination.stop = stop.get_token();
   stop.request_stop();
   const Plan plan = planGraspRrt(scene, o, 1);
-  EXPECT_EQ(plan.status, "timeout");
+  EXPECT_EQ(plan.status, PlanStatus::kTimeout);
   EXPECT_EQ(plan.stats.iterations, 0);
 }
 

@@ -12,7 +12,7 @@ namespace {
 
 Plan samplePlan() {
   Plan p;
-  p.status = "success";
+  p.status = PlanStatus::kSuccess;
   p.scene = "scenes/kitchen_drawer_cup.yaml";
   p.seed = 42;
   p.options = {{"timeout_s", 10}, {"min_quality", 0.08}};

@@ -125,7 +125,7 @@ int runTable2Suite(const Table2Options& o) {
                          {"scene", scene->name},
                          {"planner", plan.planner},
                          {"seed", seed},
-                         {"status", plan.status},
+                         {"status", toString(plan.status)},
                          {"total_time_s", s.total_time_s},
                          {"grasp_planning_time_s", t_grasp},
                          {"ik_time_s", t_ik},

@@ -110,7 +110,7 @@ int runBench(const BenchOptions& o) {
     }
     if (jsonl) {
       nlohmann::json line{{"scene", scene->name},      {"planner", plan.planner},
-                              {"seed", seed},              {"status", plan.status},
+                              {"seed", seed},              {"status", toString(plan.status)},
                               {"total_time_s", s.total_time_s}, {"rrt_time_s", s.rrt_time_s},
                               {"approach_time_s", s.approach_time_s}, {"score_time_s", s.score_time_s},
                               {"approach_trajectories", s.approach_trajectories}, {"grasp_scores", s.grasp_scores},

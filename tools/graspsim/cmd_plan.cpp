@@ -42,7 +42,7 @@ int runPlan(const PlanOptions& given) {
   if (!o.out.empty()) savePlan(plan, o.out);
   if (!o.quiet) {
     const PlanStats& s = plan.stats;
-    std::cerr << std::fixed << std::setprecision(3) << "graspsim plan: " << plan.status << " in " << s.total_time_s
+    std::cerr << std::fixed << std::setprecision(3) << "graspsim plan: " << toString(plan.status) << " in " << s.total_time_s
               << " s (rrt " << s.rrt_time_s << ", approach " << s.approach_time_s << ", score " << s.score_time_s << "), "
               << s.nodes << " nodes, " << s.approach_trajectories << " approaches, " << s.grasp_scores << " grasp scores";
     if (plan.success()) {

@@ -1,4 +1,4 @@
-// `graspsim quality`: grasp wrench space quality of a contact set (issue 3).
+// `graspsim quality`: grasp wrench space quality of a contact set.
 //
 //   graspsim quality --contacts FILE.json [--mu 0.5] [--sides 8] [--com x,y,z] [--length L]
 //                    [--object MESH] [--json]

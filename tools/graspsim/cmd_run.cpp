@@ -88,7 +88,7 @@ int runRun(const RunOptions& o) {
   const Plan plan = bimanual ? planBimanual(scene, rrt, {}, o.seed) : planGraspRrt(scene, rrt, o.seed);
   const std::string plan_text = planToJson(plan) + "\n";
   writeTextFile(plan_file, plan_text);
-  std::cout << std::fixed << std::setprecision(3) << "plan: " << plan.status << " in " << plan.stats.total_time_s << " s -> "
+  std::cout << std::fixed << std::setprecision(3) << "plan: " << toString(plan.status) << " in " << plan.stats.total_time_s << " s -> "
             << plan_file << '\n';
   if (!o.summary.empty()) writeSummary(*scene, plan, o, plan_file);
   if (!plan.success()) return 1;

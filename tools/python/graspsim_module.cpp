@@ -350,7 +350,7 @@ PYBIND11_MODULE(_graspsim, m) {
             savePlan(p, path);
           },
           py::arg("path"))
-      .def_readonly("status", &Plan::status)
+      .def_property_readonly("status", [](const Plan& p) { return std::string(toString(p.status)); })
       .def_property_readonly("success", &Plan::success)
       .def_readonly("scene", &Plan::scene)
       .def_readonly("planner", &Plan::planner)
@@ -368,7 +368,7 @@ PYBIND11_MODULE(_graspsim, m) {
           [](const Plan& p) { return p.arms.empty() ? RowMatrix(0, 0) : pathArray(p.arms[0].pruned_path, p.arms[0].joint_names.size()); },
           "the first arm's pruned path, N x n")
       .def("__repr__", [](const Plan& p) {
-        return "Plan(" + p.planner + ", seed " + std::to_string(p.seed) + ", " + p.status + ", " +
+        return "Plan(" + p.planner + ", seed " + std::to_string(p.seed) + ", " + toString(p.status) + ", " +
                std::to_string(p.grasp.contacts.size()) + " contacts)";
       });
 
