@@ -170,7 +170,15 @@ struct GraspRrt::Impl {
     }
     ++stats_.approach_trajectories;
     const TreeNode& n = tree_.node(node);
-    const Eigen::Isometry3d X_WT = graspingPose(n.X_WG, hand_.approach_G, target);
+    Eigen::Isometry3d X_WT = graspingPose(n.X_WG, hand_.approach_G, target);
+    if (o_.approach_rule == ApproachRule::kLearned && o_.approach_roll > 0.0) {
+      // The hand turned about its approach axis by a random angle: a tree node's roll is
+      // whatever the RRT gave it, and behind an obstacle the few open directions need the
+      // fingers across the object, not along it (GraspRrtOptions::approach_roll).
+      const double roll = std::uniform_real_distribution<double>(-o_.approach_roll, o_.approach_roll)(rng_);
+      const Eigen::Vector3d axis = (X_WT.linear() * hand_.approach_G).normalized();
+      X_WT.linear() = Eigen::AngleAxisd(roll, axis).toRotationMatrix() * X_WT.linear();
+    }
     const ApproachResult approach = approachTarget(*validator_, hand_.gcp_frame, n.q, X_WT, o_.approach);
     stats_.extra[std::string("approach_") + toString(approach.status)] += 1;
     // The approach configurations join the tree (and the ApproachSphere).
@@ -389,6 +397,7 @@ void GraspRrtOptions::validate() const {
   requireInRange("edge_resolution_m", edge_resolution_m, 1e-4, 1.0);
   requireInRange("solution_resolution_m", solution_resolution_m, 1e-4, 1.0);
   requireInRange("approach_floor", approach_floor, 0.0, 1.0);
+  requireInRange("approach_roll", approach_roll, 0.0, M_PI);
   if (approach_draws < 1) throw Error("approach_draws", "must be at least 1");
   requireInRange("corridor_half_width", corridor_half_width, 0.0, 0.5);
   requireInRange("corridor_standoff", corridor_standoff, 0.0, 0.5);

@@ -36,21 +36,27 @@
 
 namespace graspsim {
 
-/// How a grasp attempt picks its tree node and its target on the object.
+/// How a grasp attempt picks its tree node, its target on the object and the hand's roll.
 enum class ApproachRule {
   /// The paper's (Alg. 2-3), the default: a node from the least used of a few random
-  /// ApproachSphere faces, aimed at the object surface point closest to its GCP.
+  /// ApproachSphere faces, aimed at the object surface point closest to its GCP, the hand
+  /// keeping the node's roll about its approach axis.
   kPaper,
-  /// The face is drawn by what earlier attempts from it came to (ApproachSphere::drawLearned:
-  /// Thompson sampling with a floor of paper draws; a candidate grasp rewards its face fully,
-  /// enough contacts without one a quarter), and the target must be reachable in a straight
-  /// line: the closest surface point if the corridor from the GCP to it is free of obstacles,
-  /// else the nearest surface sample facing the GCP whose corridor is free. A node with no open
-  /// target is set aside without an approach (its face learns that it was blocked) and another
-  /// is drawn. Measured on compare_obstacle (seeds 1-20, 30 s): mean 4.3 s against the paper's
-  /// 3.3 s, median 0.87 s against 2.1 s, with a heavier tail; with a 5 cm corridor mean 2.9 s,
-  /// median 1.7 s. Not yet the default: the clutter rows need more than this (the note of the
-  /// clutter issue has the figures).
+  /// For clutter (`--approach learned`). Three changes, each measured on its own:
+  ///  - the face is drawn by what earlier attempts from it came to (ApproachSphere::drawLearned:
+  ///    Thompson sampling with a floor of paper draws; a candidate grasp rewards its face fully,
+  ///    enough contacts without one a quarter);
+  ///  - the target must be reachable in a straight line: the closest surface point if the
+  ///    corridor from the GCP to it is free of obstacles, else the nearest surface sample facing
+  ///    the GCP whose corridor is free; a node with no open target is set aside without an
+  ///    approach (its face learns that it was blocked) and another is drawn;
+  ///  - the hand turns about its approach axis by a uniform random angle within approach_roll.
+  /// compare_obstacle, seeds 1-20, 30 s, mean / median / p90: paper 3.28 / 2.12 / 8.9 s; the
+  /// roll alone 1.84 / 1.52 / 3.5 s; faces and targets alone 4.32 / 0.87 / 9.3 s; all three
+  /// 0.92 / 0.74 / 1.82 s. Not the default, because its grasps hold less often under the same
+  /// lift criterion (seeds 1-10, planned and held: compare_free 9 -> 7, kitchen_drawer_cup
+  /// 10 -> 9, reference_can 10 -> 9): the rolled hands reach grasps the criterion scores
+  /// better than the simulator holds them.
   kLearned,
 };
 const char* toString(ApproachRule rule);  ///< "paper", "learned"
@@ -80,6 +86,7 @@ struct GraspRrtOptions {
   bool record_search = false;        ///< keep tree and approach edges in the plan (for pictures)
   ApproachRule approach_rule = ApproachRule::kPaper;
   double approach_floor = 0.1;       ///< learned: the share of draws made by the paper's rule, in [0, 1]
+  double approach_roll = M_PI;       ///< learned: rad, the hand's roll about its approach axis is drawn from [-r, r]
   int approach_draws = 8;            ///< learned: nodes tried for an open target before the attempt becomes an RRT step
   double corridor_half_width = 0.01; ///< m: the straight way from the GCP to a target is this box, free of obstacles
   double corridor_standoff = 0.02;   ///< m: the corridor ends this short of the target (the object's support is near it)

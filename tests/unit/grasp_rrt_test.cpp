@@ -72,10 +72,12 @@ TEST(GraspRrtContract, KitchenDrawerCupWithinAnIterationBudget) {
 // Under the lift criterion the search reaches grasps whose force LP is degenerate: on the
 // Panda-like pinch of the mug, seed 6 met one on which GLPK's dual simplex cycled without end
 // (the planner hung). With the pivot bound and the primal fallback (grasp_force_lp.cpp) the
-// search goes on and ends with an accepted grasp.
+// search goes on and ends with an accepted grasp. The paper's approach rule: that search path
+// is the one known to meet the degenerate problem.
 TEST(GraspRrtContract, LiftCriterionSurvivesADegenerateForceProblem) {
   const auto scene = loadScene(sourcePath("scenes/panda_table_mug.yaml"));
   GraspRrtOptions o = budget(2000);
+  o.approach_rule = ApproachRule::kPaper;
   o.evaluation.criterion = GraspCriterion::kLift;
   const Plan plan = planGraspRrt(scene, o, 6);
   ASSERT_TRUE(plan.success());

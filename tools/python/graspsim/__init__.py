@@ -53,7 +53,7 @@ def plan(scene, planner="grasp-rrt", seed=1, timeout=10.0, iterations=0, criteri
     planner: "grasp-rrt" (the bimanual Grasp-RRT for a scene whose task has two hands),
     "bimanual", "rrt" or "ik-rrt". timeout in s (0: none), iterations (0: unlimited): a plan
     stopped by the iteration budget depends only on the seed. criterion: "force-closure" or
-    "lift". approach: "paper" (the authors' grasp attempts) or "learned" (``--approach``).
+    "lift". approach: "paper" (the default, the authors' grasp attempts) or "learned" (for clutter), as ``--approach``.
     Returns a :class:`Plan` (status "success" or "timeout"; a timeout is not an error).
     """
     return _graspsim._plan(scene, planner, seed, timeout, iterations, criterion, min_quality, hand, group,
