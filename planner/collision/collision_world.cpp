@@ -672,22 +672,19 @@ bool CollisionWorld::linkHitsEnvironment(int link) {
 }
 
 bool CollisionWorld::boxHitsEnvironment(const Eigen::Isometry3d& X_WB, const Eigen::Vector3d& half) const {
-  ConvexPart box;
+  // A one-part link of its own, so that the box meets the obstacles by the links' own test.
+  Impl::LinkGeometry box;
+  ConvexPart& part = box.parts.emplace_back();
   auto shape = std::make_unique<btBoxShape>(toBt(half));
   shape->setMargin(0.0);
-  box.shape = std::move(shape);
-  box.is_box = true;
-  box.obb_half = half;
-  box.place(X_WB);
-  for (const auto& o : impl_->obstacles) {
-    if (!aabbOverlap(box.aabb_min, box.aabb_max, o.aabb_min, o.aabb_max, impl_->clearance)) continue;
-    if (o.concave) {
-      if (Impl::convexVsMesh(box, *o.concave, impl_->clearance)) return true;
-    } else {
-      for (const auto& q : o.parts)
-        if (Impl::convexVsConvex(box, q, impl_->clearance)) return true;
-    }
-  }
+  part.shape = std::move(shape);
+  part.is_box = true;
+  part.obb_half = half;
+  part.place(X_WB);
+  box.aabb_min = part.aabb_min;
+  box.aabb_max = part.aabb_max;
+  for (const auto& o : impl_->obstacles)
+    if (impl_->linkVsObstacle(box, o)) return true;
   return false;
 }
 

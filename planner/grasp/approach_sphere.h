@@ -41,12 +41,12 @@ class ApproachSphere {
   /// one of its nodes is drawn uniformly. -1 if no face has nodes.
   int draw(std::mt19937_64& rng, int probes = 30);
   /// The learning draw: with probability `floor` the draw above (so every face keeps being
-  /// tried); otherwise, of up to `probes` random non-empty faces, the one whose success rate
-  /// drawn from its Beta(successes + 1, failures + 1) posterior is highest (Thompson sampling).
-  /// A face that has never been tried draws from Beta(1, 1), uniform: it competes with the
-  /// best faces' rates until its own outcomes say otherwise. The rate is of the rewards
-  /// record() was given (fractional outcomes count as fractional successes). The drawn face's use count goes up
-  /// as in draw(); record() then files the outcome. -1 if no face has nodes.
+  /// tried); otherwise, of up to `probes` random non-empty faces, the one whose rate drawn from
+  /// its Beta(rewards + 1, attempts - rewards + 1) posterior is highest (Thompson sampling; the
+  /// rewards are record()'s, a fractional reward a fractional success). A face never tried
+  /// draws from Beta(1, 1), uniform: it competes with the best faces' rates until its own
+  /// outcomes say otherwise. The drawn face's use count goes up as in draw(); record() then
+  /// files the outcome. -1 if no face has nodes.
   int drawLearned(std::mt19937_64& rng, double floor = 0.1, int probes = 30);
   /// What an attempt from a node of `face` came to: `reward` in [0, 1] (how close its grasp came
   /// to being accepted), `success` (it was a candidate: force closure, or the lift criterion's

@@ -66,9 +66,10 @@ struct PlanStats {
   long nodes = 0, collision_checks = 0, approach_trajectories = 0, grasp_scores = 0, iterations = 0;
   std::vector<std::pair<double, double>> quality_over_time;  ///< (t s, best ϱ so far)
   std::vector<int> approach_sphere_counts;                   ///< nodes filed per ApproachSphere face
-  /// Per face, grasp attempts made from its nodes, of them those whose grasp had enough
-  /// contacts, and of the failures those blocked by an obstacle (the learned rule's record; Fig. 4b
-  /// extended). Empty in plans of planners without an ApproachSphere.
+  /// Per face, grasp attempts made from its nodes, of them those whose grasp was a candidate
+  /// (force closure, or the lift criterion's pass), and of the failures those blocked by an
+  /// obstacle (Fig. 4b extended; what the learned approach rule draws by). Empty in plans of
+  /// planners without an ApproachSphere.
   std::vector<int> approach_sphere_attempts, approach_sphere_successes, approach_sphere_blocked;
   std::map<std::string, double> extra;                       ///< planner-specific figures
 };

@@ -188,44 +188,45 @@ struct GraspRrt::Impl {
     stats_.approach_time_s += seconds(t_start, t_score);
     // Alg. 2-3: whatever ended the approach (contact, joint limit, the target reached), the
     // last valid node is the grasping pose that gets evaluated.
-    const bool accepted = scoreGrasp(last);
+    const FoundGrasp g = scoreGrasp(last);
     stats_.score_time_s += seconds(t_score, Clock::now());
     // The face learns from how close the grasp came: a candidate (force closure, or the lift
     // criterion's pass) counts whole, enough contacts without it a quarter. Contacts alone
     // would teach a face whose grasps touch the object but never hold it (measured behind the
     // board of compare_obstacle: 219 and 489 grasps with enough contacts, one in force closure).
-    const bool blocked = approach.status == ApproachStatus::Collision && last_contacts_ == 0;
-    const double reward = last_candidate_ ? 1.0 : last_contacts_ >= o_.evaluation.min_contacts ? 0.25 : 0.0;
-    sphere_.record(sphere_.faceOfNode(node), reward, last_candidate_, blocked);
-    return accepted;
+    const int contacts = static_cast<int>(g.closing.contacts.size());
+    const bool blocked = approach.status == ApproachStatus::Collision && contacts == 0;
+    const double reward = g.score.candidate ? 1.0 : contacts >= o_.evaluation.min_contacts ? 0.25 : 0.0;
+    sphere_.record(sphere_.faceOfNode(node), reward, g.score.candidate, blocked);
+    return g.score.accepted;
   }
 
-  bool scoreGrasp(int node) {
+  /// Closes the hand at a node and scores the grasp there; keeps it as the best or the last
+  /// accepted one when it is.
+  FoundGrasp scoreGrasp(int node) {
     ++stats_.grasp_scores;
     FoundGrasp g;
     g.node = node;
     g.found_at_s = seconds(t0_, Clock::now());
     g.closing = closeHand(world_, hand_, validator_->fullConfiguration(tree_.node(node).q), o_.closing);
     const int contacts = static_cast<int>(g.closing.contacts.size());
-    last_contacts_ = contacts;
     stats_.extra["contacts_total"] += contacts;
     if (contacts >= o_.evaluation.min_contacts) stats_.extra["scores_with_enough_contacts"] += 1;
     g.score = acceptance_({g.closing, [&] { return evaluator_.score(hand_, g.closing.q, g.closing.contacts); },
                            [&] { return pathPassesSolutionCheck(node); }});
-    last_candidate_ = g.score.candidate;
     if (g.score.candidate) stats_.extra[lift() ? "lift_candidate_grasps" : "force_closure_grasps"] += 1;
     if (g.score.accepted) {
       stats_.extra["accepted_grasps"] += 1;
       last_accepted_ = g;
     }
-    if (!g.score.candidate) return g.score.accepted;
+    if (!g.score.candidate) return g;
     const bool better = best_.node < 0 || (g.score.accepted && !best_.score.accepted) ||
                         (g.score.accepted == best_.score.accepted && rank(g.score) > rank(best_.score));
     if (better) {
       best_ = g;
       stats_.quality_over_time.emplace_back(g.found_at_s, rank(g.score));
     }
-    return g.score.accepted;
+    return g;
   }
 
   bool lift() const { return o_.evaluation.criterion == GraspCriterion::kLift; }
@@ -342,8 +343,6 @@ struct GraspRrt::Impl {
   PlanStats stats_;
   PlanSearch search_;
   std::vector<SurfacePoint> surface_;  // the learned rule's candidate targets (world frame)
-  int last_contacts_ = 0;              // contacts of the last scored grasp
-  bool last_candidate_ = false;        // whether it was a candidate (GraspScore::candidate)
 };
 
 GraspScore acceptEvaluatedGraspOnACheckedPath(const GraspUnderTest& grasp) {

@@ -7,9 +7,10 @@
 #include <fstream>
 #include <map>
 #include <mutex>
-#include <unistd.h>
 
+#include "core/error.h"
 #include "core/hash.h"
+#include "core/text_file.h"
 
 namespace graspsim {
 namespace {
@@ -83,35 +84,28 @@ std::shared_ptr<const std::vector<ConvexPiece>> readFile(const std::filesystem::
 }
 
 void writeFile(const std::filesystem::path& file, std::uint64_t key, const std::vector<ConvexPiece>& pieces) {
+  std::string bytes;
+  const auto put = [&bytes](const void* data, std::size_t n) { bytes.append(static_cast<const char*>(data), n); };
+  const std::uint64_t version = kFormatVersion, count = pieces.size();
+  put(kMagic, 8);
+  put(&version, 8);
+  put(&key, 8);
+  put(&count, 8);
+  for (const ConvexPiece& p : pieces) {
+    const std::uint64_t whole = p.whole_part ? 1 : 0, n = p.points.size();
+    put(&whole, 8);
+    put(&n, 8);
+    for (const auto& x : p.points) put(x.data(), 3 * sizeof(double));
+  }
   std::error_code ec;
   std::filesystem::create_directories(file.parent_path(), ec);
+  // Through a temporary file and a rename, so that no reader sees a partial file. A directory
+  // that cannot be written to only costs the next run the recomputation.
   if (ec) return;
-  // A name no other process writes to, then an atomic rename over the final one.
-  static std::uint64_t counter = 0;
-  const std::filesystem::path tmp =
-      file.string() + ".tmp." + std::to_string(static_cast<unsigned long long>(::getpid())) + "." + std::to_string(++counter);
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) return;
-    const std::uint64_t version = kFormatVersion, count = pieces.size();
-    out.write(kMagic, 8);
-    out.write(reinterpret_cast<const char*>(&version), 8);
-    out.write(reinterpret_cast<const char*>(&key), 8);
-    out.write(reinterpret_cast<const char*>(&count), 8);
-    for (const ConvexPiece& p : pieces) {
-      const std::uint64_t whole = p.whole_part ? 1 : 0, n = p.points.size();
-      out.write(reinterpret_cast<const char*>(&whole), 8);
-      out.write(reinterpret_cast<const char*>(&n), 8);
-      for (const auto& x : p.points) out.write(reinterpret_cast<const char*>(x.data()), 3 * sizeof(double));
-    }
-    if (!out) {
-      out.close();
-      std::filesystem::remove(tmp, ec);
-      return;
-    }
+  try {
+    writeTextFile(file.string(), bytes);
+  } catch (const Error&) {
   }
-  std::filesystem::rename(tmp, file, ec);
-  if (ec) std::filesystem::remove(tmp, ec);
 }
 
 }  // namespace

@@ -125,11 +125,16 @@ class LiftTrial {
         v_.rise_at_drop_m = sim_->objectPose().translation().z() - z_obj_lift0_;
       }
   }
+  /// How far (m) and how much (deg) the object moved in a hand from pose `from` to pose `to`.
+  static std::pair<double, double> motionInHand(const Eigen::Isometry3d& from, const Eigen::Isometry3d& to) {
+    return {(to.translation() - from.translation()).norm(),
+            Eigen::AngleAxisd(from.linear().transpose() * to.linear()).angle() * 180.0 / M_PI};
+  }
   void measureHold() {
     for (std::size_t i = 0; i < X_HO_now_.size(); ++i) {
-      v_.slip_m = std::max(v_.slip_m, (X_HO_now_[i].translation() - X_HO_hold_[i].translation()).norm());
-      const double angle = Eigen::AngleAxisd(X_HO_hold_[i].linear().transpose() * X_HO_now_[i].linear()).angle();
-      v_.rotation_deg = std::max(v_.rotation_deg, angle * 180.0 / M_PI);
+      const auto [moved, turned] = motionInHand(X_HO_hold_[i], X_HO_now_[i]);
+      v_.slip_m = std::max(v_.slip_m, moved);
+      v_.rotation_deg = std::max(v_.rotation_deg, turned);
     }
   }
 
@@ -542,9 +547,7 @@ bool LiftTrial::hold() {
 bool LiftTrial::holdSettled(const std::vector<Eigen::Isometry3d>& X_HO_window, double windows_left) const {
   if (v_.slip_m >= opt_.max_slip) return true;
   for (std::size_t i = 0; i < X_HO_now_.size(); ++i) {
-    const double moved = (X_HO_now_[i].translation() - X_HO_window[i].translation()).norm();
-    const double turned =
-        Eigen::AngleAxisd(X_HO_window[i].linear().transpose() * X_HO_now_[i].linear()).angle() * 180.0 / M_PI;
+    const auto [moved, turned] = motionInHand(X_HO_window[i], X_HO_now_[i]);
     if (moved >= opt_.settled_motion || turned >= opt_.settled_turn_deg) return false;
   }
   return v_.slip_m + windows_left * opt_.settled_motion < 0.5 * opt_.max_slip &&
