@@ -55,8 +55,8 @@ enum class ApproachRule {
   /// roll alone 1.84 / 1.52 / 3.5 s; faces and targets alone 4.32 / 0.87 / 9.3 s; all three
   /// 0.92 / 0.74 / 1.82 s. Not the default, because its grasps hold less often under the same
   /// lift criterion (seeds 1-10, planned and held: compare_free 9 -> 7, kitchen_drawer_cup
-  /// 10 -> 9, reference_can 10 -> 9): the rolled hands reach grasps the criterion scores
-  /// better than the simulator holds them.
+  /// 10 -> 9, reference_can 10 -> 9; sideboard_wok seeds 1-20: 17 -> 10): the rolled hands
+  /// reach grasps the criterion scores better than the simulator holds them.
   kLearned,
 };
 const char* toString(ApproachRule rule);  ///< "paper", "learned"
