@@ -1,19 +1,28 @@
 #include "grasp/contact_patch.h"
 
+#include <cmath>
 #include <limits>
 
 namespace graspsim {
 
 namespace {
 
+struct SurfaceSample {
+  Eigen::Vector3d p;       ///< on the surface
+  Eigen::Vector3d normal;  ///< its triangle's outward normal
+};
+
 /// Grid samples of a mesh's surface (each corner shared by neighbouring sub-triangles is
-/// repeated; duplicates cost a few queries and are removed by the spacing rule).
-std::vector<Eigen::Vector3d> surfaceGrid(const TriangleMesh& mesh, int n) {
-  std::vector<Eigen::Vector3d> out;
-  for (const auto& t : mesh.triangles) {
+/// repeated, once per triangle with that triangle's normal; duplicates cost a few queries and
+/// are removed by the spacing rule).
+std::vector<SurfaceSample> surfaceGrid(const TriangleMesh& mesh, int n) {
+  std::vector<SurfaceSample> out;
+  for (std::size_t k = 0; k < mesh.triangles.size(); ++k) {
+    const auto& t = mesh.triangles[k];
     const Eigen::Vector3d a = mesh.vertices[t[0]], b = mesh.vertices[t[1]], c = mesh.vertices[t[2]];
+    const Eigen::Vector3d normal = mesh.faceNormal(static_cast<int>(k));
     for (int i = 0; i <= n; ++i)
-      for (int j = 0; i + j <= n; ++j) out.push_back(a + (b - a) * (double(i) / n) + (c - a) * (double(j) / n));
+      for (int j = 0; i + j <= n; ++j) out.push_back({a + (b - a) * (double(i) / n) + (c - a) * (double(j) / n), normal});
   }
   return out;
 }
@@ -23,16 +32,27 @@ std::vector<Eigen::Vector3d> surfaceGrid(const TriangleMesh& mesh, int n) {
 std::vector<GraspContactPoint> contactPatch(const CollisionWorld& world, int link, const ContactPatchOptions& o) {
   const RobotModel& m = world.model();
   const Eigen::Isometry3d& X_WL = world.state().X_WL[link];
-  // Candidates: surface samples within the distance, as object points and normals.
+  // Candidates: the tangent samples within the distance, as object points with their face's
+  // normal; and the closest sample of all, for a link that touches with an edge (file comment).
+  const double min_cos = std::cos(o.max_tangent_angle);
   std::vector<GraspContactPoint> candidates;
+  GraspContactPoint closest;
+  closest.distance = std::numeric_limits<double>::infinity();
   for (const PlacedShape& ps : m.links[link].collision) {
-    for (const Eigen::Vector3d& p_S : surfaceGrid(ps.shape.toMesh(16), o.grid_divisions)) {
-      const auto q = world.closestObjectPoint(X_WL * (ps.pose * p_S));
-      if (q.distance <= o.distance) candidates.push_back({link, q.p_W, q.n_W, q.distance});
+    const Eigen::Isometry3d X_WS = X_WL * ps.pose;
+    for (const SurfaceSample& s : surfaceGrid(ps.shape.toMesh(16), o.grid_divisions)) {
+      const auto q = world.closestObjectPoint(X_WS * s.p);
+      if (q.distance > o.distance) continue;
+      const Eigen::Vector3d face_n_W = -(X_WS.linear() * s.normal);
+      if (q.n_W.dot(face_n_W) >= min_cos) candidates.push_back({link, q.p_W, face_n_W, q.distance});
+      if (q.distance < closest.distance) closest = {link, q.p_W, q.n_W, q.distance};
     }
   }
   std::vector<GraspContactPoint> chosen;
-  if (candidates.empty()) return chosen;
+  if (candidates.empty()) {
+    if (std::isfinite(closest.distance)) chosen.push_back(closest);
+    return chosen;
+  }
   // Farthest-point selection, starting from the sample farthest from the patch's centroid.
   Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
   for (const auto& c : candidates) centroid += c.p_W;

@@ -40,6 +40,8 @@ void validateLiftCriterionOptions(const LiftCriterionOptions& o) {
   if (!(o.tilt_deg >= 0.0 && o.tilt_deg < 90.0)) throw Error(w, "tilt_deg: must be in [0, 90), got " + num(o.tilt_deg));
   if (o.tilt_directions < 0 || o.tilt_directions > 360) throw Error(w, "tilt_directions: must be in [0, 360], got " + std::to_string(o.tilt_directions));
   if (!(o.min_margin > 0.0 && std::isfinite(o.min_margin))) throw Error(w, "min_margin: must be finite and > 0, got " + num(o.min_margin));
+  if (!(o.max_press_angle > 0.0 && o.max_press_angle <= std::numbers::pi))
+    throw Error(w, "max_press_angle: must be in (0, pi] rad, got " + num(o.max_press_angle));
 }
 
 std::vector<Wrench> liftWrenchSet(double mass, const Eigen::Vector3d& up_O, const Eigen::Vector3d& x_O, const LiftCriterionOptions& o) {
@@ -88,6 +90,9 @@ GraspForceProblem LiftCriterion::problem(const std::vector<LiftHand>& hands) con
   pr.com = com_O_;
   pr.pyramid = pyramid_;
   pr.bound = options_.torque_bound;
+  const double press_cos = std::cos(options_.max_press_angle);
+  const Eigen::Vector3d up_O = X_OW_.linear() * Eigen::Vector3d::UnitZ();
+  const double hook_cos = 1.0 / std::sqrt(1.0 + pyramid_.mu * pyramid_.mu);  // cos(atan mu)
   // Problem joint index of each finger joint, made when a contact first needs it.
   std::vector<int> index(model.joints.size(), -1);
   for (const LiftHand& lh : hands) {
@@ -125,6 +130,17 @@ GraspForceProblem LiftCriterion::problem(const std::vector<LiftHand>& hands) con
           fc.jacobian.emplace_back(index[fj.joint], R_OW * col_W);
           if (soft) fc.angular_jacobian.emplace_back(index[fj.joint], j.type == JointType::Prismatic ? Eigen::Vector3d::Zero() : Eigen::Vector3d(R_OW * a_W));
         }
+      // A pad's contact counts only where the finger presses into the object (the press rule,
+      // header comment; patch hands only): its closing motion (every joint of its chain closing at unit rate,
+      // sum_j d_j J_cj) within max_press_angle of the inward normal -n, or the lift (the hand
+      // moving up) within the planning friction angle of it.
+      if (soft && !fc.jacobian.empty() && options_.max_press_angle < std::numbers::pi) {
+        Eigen::Vector3d closing = Eigen::Vector3d::Zero();
+        for (const auto& [pj, col] : fc.jacobian) closing += pr.joints[pj].direction * col;
+        const bool closes_into = closing.norm() > 0.0 && -fc.contact.n.dot(closing.normalized()) >= press_cos;
+        const bool lifts_into = -fc.contact.n.dot(up_O) >= hook_cos;
+        if (!closes_into && !lifts_into) continue;
+      }
       pr.contacts.push_back(std::move(fc));
     }
   }
@@ -139,6 +155,8 @@ LiftScore LiftCriterion::score(const std::vector<LiftHand>& hands) const {
   s.worst = r.worst;
   s.margins = r.margins;
   s.contacts = static_cast<int>(pr.contacts.size());
+  for (const LiftHand& lh : hands) s.side_contacts += static_cast<int>(lh.contacts.size());
+  s.side_contacts -= s.contacts;
   s.joints = static_cast<int>(pr.joints.size());
   for (const auto& fc : pr.contacts) s.palm_contacts += fc.jacobian.empty() ? 1 : 0;
   s.accepted = s.margin >= options_.min_margin;

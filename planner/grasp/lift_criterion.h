@@ -33,6 +33,27 @@
 //   joint's 1.0 N m, depending on the finger's pose (not modelled; see grasp_force_lp.h).
 
 //
+// The press rule, for hands whose contacts are patches (flat pads, contact_model: patch): a
+// contact on a finger link enters the LP only where the finger presses into the object: its closing motion at the contact (every joint of its chain closing at unit rate)
+// within max_press_angle (60 deg) of the inward normal, or the lift (the hand moving up) within
+// the planning friction angle atan(mu) of it (a finger hooked under the object, which the arm
+// lifts; a steeper hook lets the object slide off it). The LP prices a contact's normal force by
+// the joint torque J^T f it costs; a contact the finger closes past sideways (a pad's side or tip
+// face resting on a rim, a link's flank) costs next to none, so the LP had it press as hard as it
+// liked, with the friction that brings. Its force would come from the finger's structure pushed
+// sideways, which only the arm could do, and the lift test's arm holds its position instead: in
+// the simulator those contacts carried nothing. Measured on 112 planned mug grasps whose lift
+// tests are known (with contact_patch.h's tangent rule): without the rule 40 accepted, 37 held;
+// with the closing test alone (45 or 60 deg alike) 35 accepted, all held; with the lift at
+// 60 deg as well 39, 36 held (hooks 46-60 deg from vertical at the handle's root, which the
+// mug slid off); with the lift at atan(mu) 35, all held. Palm contacts (no finger joint) are not
+// concerned: the fingers' squeeze presses the object into the palm, and the lift lifts it.
+// Point-contact hands are not either: their one contact per link is the link's closest point,
+// and their fingers wrap, so the others' squeeze presses the object against a link's flank. The
+// rule measured wrong there: on sideboard_wok it gave 6 of 6 planned grasps that held in the lift
+// test a margin below 1 (0 for four of them), and the held rate of seeds 1-10 fell 10 -> 7.
+// The lift test's balanced squeeze uses every planned contact (lift_trial.cpp).
+//
 // Measured (tools/plan-and-verify, 10 s time-out, the hand description's grips; the drawer in its
 // first version, before the counter moved back): planned and held in the lift test, force closure
 // -> lift criterion: compare_free seeds 1-30 21/30 -> 26/30, reference_can 21/30 -> 29/30 (median
@@ -46,6 +67,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <memory>
+#include <numbers>
 #include <vector>
 
 #include "grasp/grasp_force_lp.h"
@@ -64,6 +86,10 @@ struct LiftCriterionOptions {
   int tilt_directions = 6;          ///< azimuths of the tilted wrenches (0: only the vertical one)
   TorqueBound torque_bound = TorqueBound::kClosingOnly;
   double min_margin = 1.0;          ///< a grasp is accepted iff its lift margin >= this
+  /// rad (60 deg): a finger contact whose inward normal is farther than this from the way its
+  /// finger closes (and which the lift does not press into) is a side contact and left out (the
+  /// press rule, header comment); pi keeps every contact.
+  double max_press_angle = std::numbers::pi / 3;
 };
 
 /// Throws Error("lift criterion", "<field>: ...") for an option out of range.
@@ -79,7 +105,8 @@ struct LiftScore {
   double margin = 0.0;           ///< min over the wrench set (0: some wrench cannot be held at any grip)
   int worst = -1;                ///< the wrench with the smallest margin (0 = the vertical one)
   std::vector<double> margins;   ///< per wrench
-  int contacts = 0;
+  int contacts = 0;              ///< in the LP
+  int side_contacts = 0;         ///< left out by the press rule
   int joints = 0;                ///< finger joints that carry at least one contact
   int palm_contacts = 0;         ///< contacts on links no finger joint moves (no torque limit)
   bool accepted = false;         ///< margin >= min_margin

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <numbers>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <map>
@@ -65,7 +66,7 @@ class LiftTrial {
 
   void setUpArms(const std::string& where);
   void setUpFingers();
-  GraspForceProblem plannedForceProblem(const std::string& where) const;
+  GraspForceProblem plannedForceProblem(const std::string& where, const LiftCriterionOptions& options) const;
   void predictLiftMargin(const GraspForceProblem& problem);
   void balanceSqueeze(const GraspForceProblem& problem);
 
@@ -184,9 +185,14 @@ LiftTrial::LiftTrial(const Scene& scene, const Plan& plan, const LiftTestOptions
   if (!(opt.squeeze_floor >= 0.0 && opt.squeeze_floor <= 1.0))
     throw Error("squeeze_floor", "must be in [0, 1], got " + fmt(opt.squeeze_floor));
   {
-    const GraspForceProblem problem = plannedForceProblem(where);
-    predictLiftMargin(problem);
-    if (opt.squeeze == SqueezeMode::Balanced) balanceSqueeze(problem);
+    // The prediction is the planner's own (its press rule included); the squeeze balances every
+    // planned contact, side contacts too: they are where the fingers will touch.
+    predictLiftMargin(plannedForceProblem(where, {}));
+    if (opt.squeeze == SqueezeMode::Balanced) {
+      LiftCriterionOptions every_contact;
+      every_contact.max_press_angle = std::numbers::pi;
+      balanceSqueeze(plannedForceProblem(where, every_contact));
+    }
   }
   SimOptions so = opt.sim;
   so.q_initial = q_cmd_;
@@ -275,8 +281,8 @@ void LiftTrial::setUpFingers() {
 // The grasp force problem of the planned contacts at the planned grasp configuration, every
 // hand's contacts together (the lift criterion's own problem, grasp/lift_criterion.h), within the
 // efforts this replay closes with (the hand description's grip, or the override).
-GraspForceProblem LiftTrial::plannedForceProblem(const std::string& where) const {
-  const LiftCriterion criterion(scene_);
+GraspForceProblem LiftTrial::plannedForceProblem(const std::string& where, const LiftCriterionOptions& options) const {
+  const LiftCriterion criterion(scene_, options);
   const Eigen::VectorXd q_grasp = render::planConfiguration(scene_, plan_, render::PlanState::Grasp, where);
   std::vector<LiftHand> hands;
   for (std::size_t i = 0; i < hands_.size(); ++i) {

@@ -254,6 +254,59 @@ TEST(GraspForceLp, SetMarginIsTheMinimum) {
   EXPECT_EQ(solveGraspForces(GraspForceProblem{}, {force(Eigen::Vector3d(0, 0, -1))}).margin, 0.0);  // no contacts
 }
 
+/// A degenerate pinch the planner met: the Panda-like gripper on the mug's rim under the lift
+/// criterion (an earlier contact model, seed 6; object frame, SI). GLPK's dual simplex cycled on
+/// its first wrench without end, which hung the planner. The pivot bound stops it and the primal
+/// simplex from a fresh basis solves it: no wrench is left stalled, and every margin is the one
+/// the same wrench gets alone.
+TEST(GraspForceLp, DegeneratePinchIsSolvedNotCycled) {
+  GraspForceProblem pr;
+  pr.pyramid.mu = 0.48;
+  pr.pyramid.sides = 8;
+  pr.com = Eigen::Vector3d(-0.006840661062005774, 5.0359599747285615e-18, 0.042702944364645765);
+  pr.joints.push_back({"panda_finger_joint_left", -1.0, 20.0});
+  pr.joints.push_back({"panda_finger_joint_right", -1.0, 20.0});
+  const Eigen::Vector3d closing(-0.8950288780000455, 0.4455800217999983, 0.019538467664923814);  // joint 0's column; joint 1's is its negative
+  const double contacts[][7] = {  // p, n, joint
+      {-0.033808282929318284, 0.0015103785792066615, 0.0949999988079071, 0.0, 0.0, 1.0, 0},
+      {-0.0339914997709172, -0.00012966350135101834, 0.08316452823023601, -0.9978571740803269, -0.06542981076256589, 5.818795109400575e-14, 0},
+      {-0.033958575465394006, 0.0006317856087673102, 0.08975222111732917, -0.9978571740803264, 0.06542981076257455, 0.0, 0},
+      {-0.03398757866555359, 0.0001894635079808804, 0.08645837467378259, -0.9978571740803288, 0.06542981076253393, 0.0, 0},
+      {0.02168069648581612, -0.02611237675289979, 0.0949999988079071, 0.021858484160379537, -0.024929991486730124, 0.9994501999572974, 1},
+      {0.02020463160336535, -0.02730366824825603, 0.0819531432350108, 0.55558206837533, -0.8314617040488342, -2.2432692303369263e-14, 1},
+      {0.020937840962034333, -0.02676370853168064, 0.08854083612210384, 0.6592685534972552, -0.7519075570637908, 0.0, 1},
+      {0.020597436492134434, -0.027041196325006234, 0.08524698967855726, 0.5555820683753249, -0.8314617040488376, 0.0, 1},
+  };
+  for (const auto& c : contacts) {
+    ForceContact fc;
+    fc.contact.p = Eigen::Vector3d(c[0], c[1], c[2]);
+    fc.contact.n = Eigen::Vector3d(c[3], c[4], c[5]);
+    const int j = static_cast<int>(c[6]);
+    fc.jacobian.emplace_back(j, j == 0 ? closing : Eigen::Vector3d(-closing));
+    fc.torsion = 0.0015999999999999999;  // (2/3) mu a, a = 5 mm
+    fc.angular_jacobian.emplace_back(j, Eigen::Vector3d::Zero());  // prismatic
+    pr.contacts.push_back(fc);
+  }
+  std::vector<Wrench> wrenches;
+  const double loads[][6] = {
+      {0.0, -0.0, -3.86625, 0.0, 0.0, 0.0},
+      {1.9331249999999998, 0.0, -3.348270717381586, 0.0, 0.0, 0.0},
+      {0.9665625, 1.6741353586907926, -3.348270717381586, 0.0, 0.0, 0.0},
+      {-0.9665624999999994, 1.6741353586907928, -3.348270717381586, 0.0, 0.0, 0.0},
+      {-1.9331249999999998, 2.367395343601727e-16, -3.348270717381586, 0.0, 0.0, 0.0},
+      {-0.9665625000000007, -1.674135358690792, -3.348270717381586, 0.0, 0.0, 0.0},
+      {0.9665625, -1.6741353586907926, -3.348270717381586, 0.0, 0.0, 0.0},
+  };
+  for (const auto& l : loads) wrenches.push_back((Wrench() << l[0], l[1], l[2], l[3], l[4], l[5]).finished());
+  const GraspForceResult r = solveGraspForces(pr, wrenches);
+  EXPECT_EQ(r.stalled, 0);
+  ASSERT_EQ(r.margins.size(), wrenches.size());
+  for (std::size_t k = 0; k < wrenches.size(); ++k) {
+    const double alone = solveGraspForces(pr, {wrenches[k]}).margin;
+    EXPECT_NEAR(r.margins[k], alone, 1e-6 * std::max(1.0, alone)) << k;
+  }
+}
+
 TEST(GraspForceLp, BadProblemsThrow) {
   GraspForceProblem pr = pinch(0.5, 10.0);
   const std::vector<Wrench> w{force(Eigen::Vector3d(0, 0, -1))};

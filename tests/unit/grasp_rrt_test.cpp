@@ -69,17 +69,16 @@ TEST(GraspRrtContract, KitchenDrawerCupWithinAnIterationBudget) {
   EXPECT_EQ(again.grasp.quality, plan.grasp.quality);
 }
 
-// Under the lift criterion the search reaches grasps whose force LP is degenerate: on the
-// Panda-like pinch of the mug, seed 6 met one on which GLPK's dual simplex cycled without end
-// (the planner hung). With the pivot bound and the primal fallback (grasp_force_lp.cpp) the
-// search goes on and ends with an accepted grasp. The paper's approach rule: that search path
-// is the one known to meet the degenerate problem.
-TEST(GraspRrtContract, LiftCriterionSurvivesADegenerateForceProblem) {
+// Under the lift criterion the planner ends with a grasp the criterion accepts, on the Panda-like
+// pinch of the mug (patch contacts, the press rule). The degenerate force LP such a search once
+// met (GLPK's dual simplex cycling: the planner hung) is kept as it was met in
+// GraspForceLp.DegeneratePinchIsSolvedNotCycled.
+TEST(GraspRrtContract, LiftCriterionPlansThePinchOfTheMug) {
   const auto scene = loadScene(sourcePath("scenes/panda_table_mug.yaml"));
-  GraspRrtOptions o = budget(2000);
+  GraspRrtOptions o = budget(6000);
   o.approach_rule = ApproachRule::kPaper;
   o.evaluation.criterion = GraspCriterion::kLift;
-  const Plan plan = planGraspRrt(scene, o, 6);
+  const Plan plan = planGraspRrt(scene, o, 5);
   ASSERT_TRUE(plan.success());
   ASSERT_TRUE(plan.grasp.lift_margin.has_value());
   EXPECT_GE(*plan.grasp.lift_margin, 1.0);

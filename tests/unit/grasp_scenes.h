@@ -63,4 +63,20 @@ inline std::shared_ptr<Scene> boxBetweenThePads(ContactModel model = ContactMode
   return scene;
 }
 
+/// The same gripper closing on a round bar of `radius` (a mug handle's 3 mm, or a can's 30 mm)
+/// through its GCP, the bar's axis along the hand's x (across the pads, which then touch it
+/// along a line).
+inline std::shared_ptr<Scene> barBetweenThePads(double radius) {
+  auto scene = boxBetweenThePads();
+  const Eigen::Isometry3d X_WH = scene->object.X_WO;
+  Eigen::Matrix3d R;  // the bar's z (its axis) along the hand's x
+  R.col(2) = X_WH.linear().col(0);
+  R.col(0) = X_WH.linear().col(1);
+  R.col(1) = R.col(2).cross(R.col(0));
+  scene->object.X_WO.linear() = R;
+  scene->object.mesh = std::make_shared<TriangleMesh>(Shape::cylinder(radius, 0.06).toMesh(64));
+  scene->object.sim_mesh = scene->object.mesh;
+  return scene;
+}
+
 }  // namespace graspsim::test

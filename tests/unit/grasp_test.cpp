@@ -294,6 +294,48 @@ TEST(HandClosing, PadPatchesMakeAPinchForceClosure) {
   }
 }
 
+/// A flat pad on a round bar touches along a line: its contacts press along the pad's own
+/// normal (the jaw axis), and only where the bar is tangent to the pad within the tangent angle
+/// (contact_patch.h), not wherever the bar comes within the contact distance. On a 30 mm can
+/// wall the tangent strip is 2 x 30 sin 30 deg = 30 mm wide: the pad keeps its full patch. On a
+/// 3 mm bar it is 3 mm wide, about the sampling grid's spacing: where no sample falls in it the
+/// pad touches with an edge, one contact with the bar's normal there (the old rule gave such a
+/// pad up to patch_points contacts reaching 2 mm off the line, where the bar's surface is turned
+/// acos(1 - 2/3) = 71 deg from the pad).
+TEST(HandClosing, PadContactsPressAlongThePadWhereTheSurfaceIsTangent) {
+  for (double radius : {0.003, 0.03}) {
+    const auto scene = test::barBetweenThePads(radius);
+    CollisionWorld world(scene);
+    const HandSpec& hand = scene->robot->hands.front();
+    const HandClosingResult r = closeHand(world, hand, scene->q_start);
+    ASSERT_FALSE(r.contacts.empty()) << radius;
+    const Eigen::Vector3d jaw = scene->object.X_WO.linear().col(0);  // the hand's y
+    const Eigen::Vector3d axis = scene->object.X_WO.linear().col(2);
+    const Eigen::Vector3d centre = scene->object.X_WO.translation();
+    std::map<int, std::vector<GraspContactPoint>> per_link;
+    for (const auto& c : r.contacts) per_link[c.link].push_back(c);
+    EXPECT_EQ(per_link.size(), 2u) << radius;
+    for (const auto& [link, contacts] : per_link) {
+      if (radius > 0.01) EXPECT_EQ(static_cast<int>(contacts.size()), hand.patch_points) << "the can wall: a full patch";
+      for (const auto& c : contacts) {
+        EXPECT_LE(c.distance, HandClosingOptions().contact_distance);
+        Eigen::Vector3d radial = c.p_W - centre;
+        radial -= radial.dot(axis) * axis;
+        radial.normalize();
+        if (contacts.size() == 1 && std::abs(c.n_W.dot(jaw)) < 1.0 - 1e-9) {
+          // An edge contact: the bar's own normal (its mesh's facets, 64 around, turn it up to
+          // 2.8 deg from the radial direction).
+          EXPECT_GT(c.n_W.dot(radial), std::cos(2.9 * M_PI / 180)) << radius;
+          continue;
+        }
+        EXPECT_NEAR(std::abs(c.n_W.dot(jaw)), 1.0, 1e-9) << radius << ": the pad pushes along its normal";
+        const double turned = std::acos(std::clamp(radial.dot(c.n_W), -1.0, 1.0)) * 180 / M_PI;
+        EXPECT_LE(turned, 30.0 + 2.9) << radius << ": contact where the surface faces the pad";
+      }
+    }
+  }
+}
+
 TEST(PathPruning, KeepsEndsAndOnlyValidEdges) {
   // A 2D path around a square obstacle [0.4, 0.6]^2: pruning may cut corners but never across it.
   auto blocked = [](const Eigen::VectorXd& p) { return p.x() > 0.4 && p.x() < 0.6 && p.y() > 0.4 && p.y() < 0.6; };

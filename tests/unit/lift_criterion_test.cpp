@@ -101,6 +101,54 @@ TEST(LiftCriterion, PadPinchMarginFollowsTheGrip) {
   for (std::size_t k = 0; k < s.margins.size(); ++k) EXPECT_NEAR(s2.margins[k], 2 * s.margins[k], 1e-6 * s2.margins[k]) << k;
 }
 
+// The press rule: a finger contact counts where the finger's closing motion or the lift presses
+// into the object. The pinch of the box, plus one contact of the first pad's link on the box's
+// top (its normal the world's up, tilted 10 deg toward that pad: 80 deg from the pad's closing
+// motion), as a pad's tip or flank resting on a rim: left out, the margins are the pinch's (the
+// LP would otherwise price its normal force by the little joint torque it costs). The same
+// contact under the box (normal down) is a hook the lift presses into: it stays and carries the
+// weight, at almost no joint torque.
+TEST(LiftCriterion, SideContactsCountOnlyWhereTheFingerOrTheLiftPressesIntoThem) {
+  auto scene = boxBetweenThePads();
+  const HandSpec& hand = scene->robot->hands.front();
+  CollisionWorld world(scene);
+  const HandClosingResult r = closeHand(world, hand, scene->q_start);
+  ASSERT_EQ(r.contacts.size(), 2u * hand.patch_points);
+  const Eigen::Vector3d up = Eigen::Vector3d::UnitZ();
+  ASSERT_GT(std::abs(scene->object.X_WO.linear().col(2).dot(up)), 0.999) << "the fingers point down";
+  const Eigen::Vector3d n0 = r.contacts.front().n_W;  // out of the box toward the first pad
+  const double tilt = std::tan(10 * M_PI / 180);
+  auto withSide = [&](double vertical) {
+    std::vector<GraspContactPoint> contacts = r.contacts;
+    GraspContactPoint side = r.contacts.front();
+    side.p_W = scene->object.X_WO.translation() + n0 * 0.015 + up * (vertical * 0.015);
+    side.n_W = (vertical * up + tilt * n0).normalized();
+    contacts.push_back(side);
+    return contacts;
+  };
+  const LiftCriterion crit(*scene);
+  const LiftScore pinch = crit.score(hand, r.q, r.contacts);
+  ASSERT_TRUE(pinch.accepted);
+
+  const LiftScore resting = crit.score(hand, r.q, withSide(+1.0));
+  EXPECT_EQ(resting.side_contacts, 1);
+  EXPECT_EQ(resting.contacts, pinch.contacts);
+  ASSERT_EQ(resting.margins.size(), pinch.margins.size());
+  for (std::size_t k = 0; k < pinch.margins.size(); ++k) EXPECT_NEAR(resting.margins[k], pinch.margins[k], 1e-9 * pinch.margins[k]) << k;
+
+  const LiftScore hook = crit.score(hand, r.q, withSide(-1.0));
+  EXPECT_EQ(hook.side_contacts, 0);
+  // Measured: the vertical wrench's margin 4.97 -> 15.6, the smallest 4.22 -> 8.20.
+  EXPECT_GT(hook.margins[0], 2.5 * pinch.margins[0]) << "the hook pushes the box up for almost nothing";
+  EXPECT_GT(hook.margin, 1.5 * pinch.margin);
+
+  LiftCriterionOptions all;
+  all.max_press_angle = M_PI / 2;
+  EXPECT_EQ(LiftCriterion(*scene, all).score(hand, r.q, withSide(+1.0)).side_contacts, 0);
+  all.max_press_angle = 0.0;
+  EXPECT_NE(errorOf([&] { LiftCriterion(*scene, all); }).find("lift criterion: max_press_angle"), std::string::npos);
+}
+
 // The torque map: each contact's Jacobian column for joint j is how fast the contact point,
 // fixed to its link, moves per unit joint velocity (a central difference of the forward
 // kinematics, error ~ (1e-6 rad)^2 x 0.1 m), and only the joints of the finger that carries the
