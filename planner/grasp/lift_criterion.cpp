@@ -91,8 +91,6 @@ GraspForceProblem LiftCriterion::problem(const std::vector<LiftHand>& hands) con
   pr.pyramid = pyramid_;
   pr.bound = options_.torque_bound;
   const double press_cos = std::cos(options_.max_press_angle);
-  const Eigen::Vector3d up_O = X_OW_.linear() * Eigen::Vector3d::UnitZ();
-  const double hook_cos = 1.0 / std::sqrt(1.0 + pyramid_.mu * pyramid_.mu);  // cos(atan mu)
   // Problem joint index of each finger joint, made when a contact first needs it.
   std::vector<int> index(model.joints.size(), -1);
   for (const LiftHand& lh : hands) {
@@ -130,16 +128,14 @@ GraspForceProblem LiftCriterion::problem(const std::vector<LiftHand>& hands) con
           fc.jacobian.emplace_back(index[fj.joint], R_OW * col_W);
           if (soft) fc.angular_jacobian.emplace_back(index[fj.joint], j.type == JointType::Prismatic ? Eigen::Vector3d::Zero() : Eigen::Vector3d(R_OW * a_W));
         }
-      // A pad's contact counts only where the finger presses into the object (the press rule,
-      // header comment; patch hands only): its closing motion (every joint of its chain closing at unit rate,
-      // sum_j d_j J_cj) within max_press_angle of the inward normal -n, or the lift (the hand
-      // moving up) within the planning friction angle of it.
+      // A pad's contact counts only where its finger's closing presses into the object (the
+      // press rule, header comment; patch hands only): the motion of the contact point when every
+      // joint of its chain closes at unit rate, sum_j d_j J_cj, within max_press_angle of the
+      // inward normal -n.
       if (soft && !fc.jacobian.empty() && options_.max_press_angle < std::numbers::pi) {
         Eigen::Vector3d closing = Eigen::Vector3d::Zero();
         for (const auto& [pj, col] : fc.jacobian) closing += pr.joints[pj].direction * col;
-        const bool closes_into = closing.norm() > 0.0 && -fc.contact.n.dot(closing.normalized()) >= press_cos;
-        const bool lifts_into = -fc.contact.n.dot(up_O) >= hook_cos;
-        if (!closes_into && !lifts_into) continue;
+        if (!(closing.norm() > 0.0) || -fc.contact.n.dot(closing.normalized()) < press_cos) continue;
       }
       pr.contacts.push_back(std::move(fc));
     }

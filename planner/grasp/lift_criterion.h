@@ -34,20 +34,21 @@
 
 //
 // The press rule, for hands whose contacts are patches (flat pads, contact_model: patch): a
-// contact on a finger link enters the LP only where the finger presses into the object: its closing motion at the contact (every joint of its chain closing at unit rate)
-// within max_press_angle (60 deg) of the inward normal, or the lift (the hand moving up) within
-// the planning friction angle atan(mu) of it (a finger hooked under the object, which the arm
-// lifts; a steeper hook lets the object slide off it). The LP prices a contact's normal force by
-// the joint torque J^T f it costs; a contact the finger closes past sideways (a pad's side or tip
-// face resting on a rim, a link's flank) costs next to none, so the LP had it press as hard as it
+// contact on a finger link enters the LP only where the finger's closing motion at the contact
+// (every joint of its chain closing at unit rate) lies within max_press_angle (60 deg) of the
+// inward normal. The LP prices a contact's normal force by the joint torque J^T f it costs; a
+// contact the finger closes past sideways (a pad's side or tip face resting on a rim or hooked
+// under a handle, a link's flank) costs next to none, so the LP had it press as hard as it
 // liked, with the friction that brings. Its force would come from the finger's structure pushed
-// sideways, which only the arm could do, and the lift test's arm holds its position instead: in
-// the simulator those contacts carried nothing. Measured on 112 planned mug grasps whose lift
-// tests are known (with contact_patch.h's tangent rule): without the rule 40 accepted, 37 held;
-// with the closing test alone (45 or 60 deg alike) 35 accepted, all held; with the lift at
-// 60 deg as well 39, 36 held (hooks 46-60 deg from vertical at the handle's root, which the
-// mug slid off); with the lift at atan(mu) 35, all held. Palm contacts (no finger joint) are not
-// concerned: the fingers' squeeze presses the object into the palm, and the lift lifts it.
+// sideways, which only the arm could do, and the lift test's arm holds its position instead:
+// in the simulator those contacts carried nothing. Measured by rescoring planned mug grasps
+// whose lift tests are known (with contact_patch.h's tangent rule): of 112, without the rule 40
+// accepted and 37 held; with it (45 or 60 deg alike) 35 accepted, all held. Of a later 252
+// (the first set and the plans of this rule's own runs): 123 accepted, 118 held (96 %); letting
+// a pad's tip hooked under the handle count as well (the lift pressing into it, within the
+// friction angle of vertical) accepted 129, 120 held (93 %): the mug turned off such hooks.
+// Palm contacts (no finger joint) are not concerned: the fingers' squeeze presses the object
+// into the palm, and the lift lifts it.
 // Point-contact hands are not either: their one contact per link is the link's closest point,
 // and their fingers wrap, so the others' squeeze presses the object against a link's flank. The
 // rule measured wrong there: on sideboard_wok it gave 6 of 6 planned grasps that held in the lift
@@ -86,9 +87,9 @@ struct LiftCriterionOptions {
   int tilt_directions = 6;          ///< azimuths of the tilted wrenches (0: only the vertical one)
   TorqueBound torque_bound = TorqueBound::kClosingOnly;
   double min_margin = 1.0;          ///< a grasp is accepted iff its lift margin >= this
-  /// rad (60 deg): a finger contact whose inward normal is farther than this from the way its
-  /// finger closes (and which the lift does not press into) is a side contact and left out (the
-  /// press rule, header comment); pi keeps every contact.
+  /// rad (60 deg): a pad contact whose inward normal is farther than this from the way its
+  /// finger closes is a side contact and left out (the press rule, header comment); pi keeps
+  /// every contact.
   double max_press_angle = std::numbers::pi / 3;
 };
 

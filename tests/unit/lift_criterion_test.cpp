@@ -101,14 +101,13 @@ TEST(LiftCriterion, PadPinchMarginFollowsTheGrip) {
   for (std::size_t k = 0; k < s.margins.size(); ++k) EXPECT_NEAR(s2.margins[k], 2 * s.margins[k], 1e-6 * s2.margins[k]) << k;
 }
 
-// The press rule: a finger contact counts where the finger's closing motion or the lift presses
-// into the object. The pinch of the box, plus one contact of the first pad's link on the box's
-// top (its normal the world's up, tilted 10 deg toward that pad: 80 deg from the pad's closing
-// motion), as a pad's tip or flank resting on a rim: left out, the margins are the pinch's (the
-// LP would otherwise price its normal force by the little joint torque it costs). The same
-// contact under the box (normal down) is a hook the lift presses into: it stays and carries the
-// weight, at almost no joint torque.
-TEST(LiftCriterion, SideContactsCountOnlyWhereTheFingerOrTheLiftPressesIntoThem) {
+// The press rule: a pad contact counts where the finger's closing presses into the object. The
+// pinch of the box, plus one contact of the first pad's link on the box's top or under its
+// bottom (the world's up or down, tilted 10 deg toward that pad: 80 deg from the pad's closing
+// motion), as a pad's tip resting on a rim or hooked under a handle: left out either way, the
+// margins are the pinch's. Without the rule the LP prices such a contact's normal force by the
+// little joint torque it costs: under the bottom it pushes the box up for almost nothing.
+TEST(LiftCriterion, PadSideContactsAreLeftOut) {
   auto scene = boxBetweenThePads();
   const HandSpec& hand = scene->robot->hands.front();
   CollisionWorld world(scene);
@@ -129,24 +128,23 @@ TEST(LiftCriterion, SideContactsCountOnlyWhereTheFingerOrTheLiftPressesIntoThem)
   const LiftCriterion crit(*scene);
   const LiftScore pinch = crit.score(hand, r.q, r.contacts);
   ASSERT_TRUE(pinch.accepted);
+  for (double vertical : {+1.0, -1.0}) {
+    const LiftScore s = crit.score(hand, r.q, withSide(vertical));
+    EXPECT_EQ(s.side_contacts, 1) << vertical;
+    EXPECT_EQ(s.contacts, pinch.contacts);
+    ASSERT_EQ(s.margins.size(), pinch.margins.size());
+    for (std::size_t k = 0; k < pinch.margins.size(); ++k) EXPECT_NEAR(s.margins[k], pinch.margins[k], 1e-9 * pinch.margins[k]) << k;
+  }
 
-  const LiftScore resting = crit.score(hand, r.q, withSide(+1.0));
-  EXPECT_EQ(resting.side_contacts, 1);
-  EXPECT_EQ(resting.contacts, pinch.contacts);
-  ASSERT_EQ(resting.margins.size(), pinch.margins.size());
-  for (std::size_t k = 0; k < pinch.margins.size(); ++k) EXPECT_NEAR(resting.margins[k], pinch.margins[k], 1e-9 * pinch.margins[k]) << k;
-
-  const LiftScore hook = crit.score(hand, r.q, withSide(-1.0));
+  LiftCriterionOptions every;
+  every.max_press_angle = M_PI;
+  const LiftScore hook = LiftCriterion(*scene, every).score(hand, r.q, withSide(-1.0));
   EXPECT_EQ(hook.side_contacts, 0);
   // Measured: the vertical wrench's margin 4.97 -> 15.6, the smallest 4.22 -> 8.20.
   EXPECT_GT(hook.margins[0], 2.5 * pinch.margins[0]) << "the hook pushes the box up for almost nothing";
   EXPECT_GT(hook.margin, 1.5 * pinch.margin);
-
-  LiftCriterionOptions all;
-  all.max_press_angle = M_PI / 2;
-  EXPECT_EQ(LiftCriterion(*scene, all).score(hand, r.q, withSide(+1.0)).side_contacts, 0);
-  all.max_press_angle = 0.0;
-  EXPECT_NE(errorOf([&] { LiftCriterion(*scene, all); }).find("lift criterion: max_press_angle"), std::string::npos);
+  every.max_press_angle = 0.0;
+  EXPECT_NE(errorOf([&] { LiftCriterion(*scene, every); }).find("lift criterion: max_press_angle"), std::string::npos);
 }
 
 // The torque map: each contact's Jacobian column for joint j is how fast the contact point,
