@@ -20,7 +20,9 @@
 // criterion accepted handle pinches that slid out of the simulator's pads. Rescoring 112 planned
 // mug grasps (their lift tests known) with the tangent rule, by its angle: 20 deg accepted 23,
 // all held; 30 deg 35, all held; 35 deg 38 (35 held); 40 deg 42 (35 held); the first version
-// accepted 53, of which 23 held (with the lift criterion's press rule, lift_criterion.h, for all).
+// accepted 78, of which 39 held (with the lift criterion's press rule, lift_criterion.h, for
+// all but the first version). On a later 296 (including plans of these rules): 167 accepted,
+// 159 held (95 %), against the first version's 162 and 119 (73 %).
 // 30 deg is the edge of what holds, and about the friction angle of the scenes' materials
 // (atan 0.6 = 31 deg): a surface sloping away from the face faster than that is one the face
 // slides off rather than presses.
