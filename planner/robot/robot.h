@@ -42,7 +42,8 @@ struct Preshape {
 /// How a touching finger link becomes grasp contacts. Point: one frictional point contact per
 /// link (its closest point to the object; the authors' model, right for curved finger links).
 /// Patch: up to patch_points well-spread points of the link's surface that lie within the
-/// contact distance of the object (a flat pad against a surface touches along a line or an
+/// contact distance of the object where its face lies against it, each pressing along the
+/// face's normal (grasp/contact_patch.h; a flat pad against a surface touches along a line or an
 /// area; two single points, one per pad, could never resist the torque about the line
 /// between them, so a pinch grasp needs its patches).
 enum class ContactModel { Point, Patch };
