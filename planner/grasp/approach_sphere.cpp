@@ -1,7 +1,6 @@
 #include "grasp/approach_sphere.h"
 
 #include <algorithm>
-
 #include <cmath>
 #include <map>
 

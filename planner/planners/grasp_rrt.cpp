@@ -1,8 +1,8 @@
 #include "planners/grasp_rrt.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <algorithm>
 #include <optional>
 
 #include "collision/collision_world.h"

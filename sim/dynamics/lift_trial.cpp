@@ -3,11 +3,11 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <numbers>
 #include <filesystem>
-#include <nlohmann/json.hpp>
 #include <map>
 #include <memory>
+#include <nlohmann/json.hpp>
+#include <numbers>
 #include <set>
 
 #include "control/cartesian.h"
@@ -66,8 +66,8 @@ class LiftTrial {
 
   void setUpArms(const std::string& where);
   void setUpFingers();
-  GraspForceProblem plannedForceProblem(const std::string& where, const LiftCriterionOptions& options) const;
-  void predictLiftMargin(const GraspForceProblem& problem);
+  std::vector<LiftHand> plannedHands(const std::string& where) const;
+  GraspForceProblem forceProblem(const LiftCriterion& criterion, const std::vector<LiftHand>& hands) const;
   void balanceSqueeze(const GraspForceProblem& problem);
 
   bool approach();
@@ -185,13 +185,17 @@ LiftTrial::LiftTrial(const Scene& scene, const Plan& plan, const LiftTestOptions
   if (!(opt.squeeze_floor >= 0.0 && opt.squeeze_floor <= 1.0))
     throw Error("squeeze_floor", "must be in [0, 1], got " + fmt(opt.squeeze_floor));
   {
-    // The prediction is the planner's own (its press rule included); the squeeze balances every
-    // planned contact, side contacts too: they are where the fingers will touch.
-    predictLiftMargin(plannedForceProblem(where, {}));
+    // The lift criterion's margin of the planned contacts, whatever criterion planned them: the
+    // prediction the replay then tests (LiftVerdict::planned_lift_margin), by the planner's own
+    // rules. The squeeze balances every planned contact, pad side contacts too (the press rule
+    // leaves those out of the prediction): they are where the fingers will touch.
+    const std::vector<LiftHand> hands = plannedHands(where);
+    const LiftCriterion planners(scene_);
+    v_.planned_lift_margin = solveGraspForces(forceProblem(planners, hands), planners.wrenches()).margin;
     if (opt.squeeze == SqueezeMode::Balanced) {
       LiftCriterionOptions every_contact;
       every_contact.max_press_angle = std::numbers::pi;
-      balanceSqueeze(plannedForceProblem(where, every_contact));
+      balanceSqueeze(forceProblem(LiftCriterion(scene_, every_contact), hands));
     }
   }
   SimOptions so = opt.sim;
@@ -278,17 +282,14 @@ void LiftTrial::setUpFingers() {
   }
 }
 
-// The grasp force problem of the planned contacts at the planned grasp configuration, every
-// hand's contacts together (the lift criterion's own problem, grasp/lift_criterion.h), within the
-// efforts this replay closes with (the hand description's grip, or the override).
-GraspForceProblem LiftTrial::plannedForceProblem(const std::string& where, const LiftCriterionOptions& options) const {
-  const LiftCriterion criterion(scene_, options);
+// The planned contacts of every hand at the planned grasp configuration, as the lift criterion
+// takes them (grasp/lift_criterion.h).
+std::vector<LiftHand> LiftTrial::plannedHands(const std::string& where) const {
   const Eigen::VectorXd q_grasp = render::planConfiguration(scene_, plan_, render::PlanState::Grasp, where);
   std::vector<LiftHand> hands;
   for (std::size_t i = 0; i < hands_.size(); ++i) {
-    const auto& planned = plannedContacts(plan_, i);
     LiftHand& hand = hands.emplace_back(LiftHand{hands_[i], q_grasp, {}});
-    for (const PlanContact& pc : planned) {
+    for (const PlanContact& pc : plannedContacts(plan_, i)) {
       GraspContactPoint c;
       c.link = model_.findLink(pc.link);  // -1 (no finger chain: a palm) if the plan names none
       c.p_W = pc.p;
@@ -296,18 +297,17 @@ GraspForceProblem LiftTrial::plannedForceProblem(const std::string& where, const
       hand.contacts.push_back(c);
     }
   }
+  return hands;
+}
+
+// The criterion's grasp force problem of those hands, within the efforts this replay closes
+// with (the hand description's grip, or the override).
+GraspForceProblem LiftTrial::forceProblem(const LiftCriterion& criterion, const std::vector<LiftHand>& hands) const {
   GraspForceProblem problem = criterion.problem(hands);
   for (ForceJoint& j : problem.joints)
     for (const FingerCommand& c : fingers_)
       if (jointOf(c.q).name == j.name) j.max_effort = c.effort;
   return problem;
-}
-
-// The lift criterion's margin of the planned contacts, whatever criterion planned them: the
-// prediction the replay then tests (LiftVerdict::planned_lift_margin).
-void LiftTrial::predictLiftMargin(const GraspForceProblem& problem) {
-  const LiftCriterion criterion(scene_);
-  v_.planned_lift_margin = solveGraspForces(problem, criterion.wrenches()).margin;
 }
 
 // The balanced squeeze (lift_trial.h, phase 2). One hand only: the hands of a bimanual grasp
@@ -740,12 +740,13 @@ std::string robustnessToJson(const RobustnessVerdict& r) {
 }
 
 std::string verdictToJson(const LiftVerdict& v) {
+  const auto orNull = [](const std::optional<double>& x) { return x ? nlohmann::ordered_json(*x) : nlohmann::ordered_json(nullptr); };
   nlohmann::ordered_json j;
   j["held"] = v.held;
   j["rise_m"] = v.rise_m;
   j["slip_m"] = v.slip_m;
   j["rotation_deg"] = v.rotation_deg;
-  j["drop_time_s"] = v.drop_time_s ? nlohmann::ordered_json(*v.drop_time_s) : nlohmann::ordered_json(nullptr);
+  j["drop_time_s"] = orNull(v.drop_time_s);
   j["max_penetration_m"] = v.max_penetration_m;
   j["tracking_error_rad"] = v.tracking_error_rad;
   j["sim_time_s"] = v.sim_time_s;
@@ -762,12 +763,12 @@ std::string verdictToJson(const LiftVerdict& v) {
   j["lift_overrun_s"] = v.lift_overrun_s;
   j["hold_skipped_s"] = v.hold_skipped_s;
   j["squeeze"] = v.squeeze;
-  j["planned_lift_margin"] = v.planned_lift_margin ? nlohmann::ordered_json(*v.planned_lift_margin) : nlohmann::ordered_json(nullptr);
+  j["planned_lift_margin"] = orNull(v.planned_lift_margin);
   j["hand_rise_m"] = v.hand_rise_m;
   j["hand_rise_commanded_m"] = v.hand_rise_commanded_m;
   j["lift_tracking_error_rad"] = v.lift_tracking_error_rad;
   j["rise_at_drop_m"] = v.rise_at_drop_m;
-  j["thrown_s"] = v.thrown_s ? nlohmann::ordered_json(*v.thrown_s) : nlohmann::ordered_json(nullptr);
+  j["thrown_s"] = orNull(v.thrown_s);
   nlohmann::ordered_json phases = nlohmann::ordered_json::object();
   for (const auto& [name, t] : v.phases) phases[name] = t;
   j["phases_s"] = phases;
