@@ -29,6 +29,14 @@ namespace {
 // hull costs about what a walk's neighbour checks do.
 constexpr int kScannedHullVertices = 32;
 
+// Broadphase group of every robot collider; robot colliders do not collide with each other (no
+// self-collision, file comment of simulation.h). Within one multibody Bullet's own
+// setHasSelfCollision(false) would do, but the links of different chains (split_chains) are
+// different multibodies, and the upper arm resting against the torso, an allowed pair by
+// construction, would become a contact 6 cm deep. A bit of its own, beside Bullet's standard
+// groups (1-32): the base is static, but static colliders collide with robot links.
+constexpr int kRobotFilter = 64;
+
 btVector3 toBt(const Eigen::Vector3d& v) { return btVector3(v.x(), v.y(), v.z()); }
 Eigen::Vector3d toEigen(const btVector3& v) { return {v.x(), v.y(), v.z()}; }
 
@@ -56,7 +64,8 @@ struct RigidGroup {
   double mass = 0.0;
   Eigen::Vector3d inertia_diag = Eigen::Vector3d::Zero();
   Eigen::Isometry3d X_RC = Eigen::Isometry3d::Identity();  ///< principal inertia frame in the root link frame
-  int mb_link = -1;    ///< index in the btMultiBody (-1 = base)
+  int chain = -1;      ///< the multibody (Simulation::Impl::chains) it is a link of; -1 for the base
+  int mb_link = -1;    ///< index in that btMultiBody (-1 = base)
 };
 
 }  // namespace
@@ -84,7 +93,15 @@ struct Simulation::Impl {
   std::unique_ptr<btMultiBodyConstraintSolver> solver;
   std::unique_ptr<btMultiBodyDynamicsWorld> world;
   std::vector<std::unique_ptr<btCollisionShape>> shapes;
-  std::unique_ptr<btMultiBody> multibody;
+  /// One fixed-base multibody per independent chain: each subtree of free joints hanging from
+  /// the robot's locked base (SimOptions::split_chains; one multibody for all otherwise). Each
+  /// has its own inverse joint-space inertia, shared by its motors and limits
+  /// (joint_space_inertia.h).
+  struct Chain {
+    std::unique_ptr<btMultiBody> body;
+    JointSpaceInertia inertia;
+  };
+  std::vector<std::unique_ptr<Chain>> chains;
   std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;
   std::vector<std::unique_ptr<btMultiBodyConstraint>> constraints;
   std::vector<std::unique_ptr<btCollisionObject>> statics;
@@ -93,8 +110,8 @@ struct Simulation::Impl {
   // Robot mapping.
   std::vector<RigidGroup> groups;            // [0] = base
   std::vector<int> group_of_link;            // model link -> group
-  std::vector<int> mb_link_of_q;             // q index -> multibody link, -1 if locked
-  JointSpaceInertia inertia;  // shared by the motors (joint_space_inertia.h)
+  std::vector<int> chain_of_q;               // q index -> chain, -1 if locked
+  std::vector<int> mb_link_of_q;             // q index -> link in its chain's multibody, -1 if locked
   std::vector<JointMotor*> motor_of_q;
   struct Target {
     double q = 0, qdot = 0, effort = 0, kp = 0.2;
@@ -121,7 +138,21 @@ struct Simulation::Impl {
       if (i > 0 || !object_resting) world->removeRigidBody(free_bodies[i].get());
     for (auto& s : statics) world->removeCollisionObject(s.get());
     for (auto& c : colliders) world->removeCollisionObject(c.get());
-    if (multibody) world->removeMultiBody(multibody.get());
+    for (auto& c : chains) world->removeMultiBody(c->body.get());
+  }
+
+  btMultiBody& bodyOfQ(int q_index) const { return *chains[static_cast<std::size_t>(chain_of_q[q_index])]->body; }
+  double jointPos(int q_index) const { return bodyOfQ(q_index).getJointPos(mb_link_of_q[q_index]); }
+  double jointVel(int q_index) const { return bodyOfQ(q_index).getJointVel(mb_link_of_q[q_index]); }
+
+  /// Link world transforms (and collider poses) of every chain from its joint values.
+  void updateChainKinematics() {
+    btAlignedObjectArray<btQuaternion> w2l;
+    btAlignedObjectArray<btVector3> lo;
+    for (auto& c : chains) {
+      c->body->forwardKinematics(w2l, lo);
+      c->body->updateCollisionObjectWorldTransforms(w2l, lo);
+    }
   }
 
   btCollisionShape* keep(btCollisionShape* s) {
@@ -254,14 +285,37 @@ struct Simulation::Impl {
       g.X_RC.translation() = c;
     }
 
-    // 3. The multibody: base = group 0 (fixed), links in group order (parents first).
-    const int n_links = static_cast<int>(groups.size()) - 1;
-    multibody = std::make_unique<btMultiBody>(n_links, groups[0].mass, toBt(Eigen::Vector3d(groups[0].inertia_diag)), true, false);
-    multibody->setBaseWorldTransform(toBt(X_WR * groups[0].X_RC));
-    mb_link_of_q.assign(m.nq(), -1);
-    for (int gi = 1; gi <= n_links; ++gi) {
+    // 3. The multibodies. A group hanging from the base starts a chain (all of them one chain
+    //    without split_chains); the others join their parent's. Each chain is a fixed-base
+    //    btMultiBody whose base is group 0, with its links in group order (parents first).
+    //    With the base fixed, the joint-space inertia of chains that share only the base is
+    //    block-diagonal: apart they move exactly as together, and every solver row touches the
+    //    velocities of its own chain only, not of both arms and hands.
+    std::vector<int> links_in_chain;
+    for (std::size_t gi = 1; gi < groups.size(); ++gi) {
       RigidGroup& g = groups[gi];
-      g.mb_link = gi - 1;
+      if (g.parent_group != 0) {
+        g.chain = groups[g.parent_group].chain;
+      } else if (options.split_chains || links_in_chain.empty()) {
+        g.chain = static_cast<int>(links_in_chain.size());
+        links_in_chain.push_back(0);
+      } else {
+        g.chain = 0;
+      }
+      g.mb_link = links_in_chain[g.chain]++;
+    }
+    if (links_in_chain.empty()) links_in_chain.push_back(0);  // every joint locked: one multibody without links
+    for (const int n : links_in_chain) {
+      auto c = std::make_unique<Chain>();
+      c->body = std::make_unique<btMultiBody>(n, groups[0].mass, toBt(Eigen::Vector3d(groups[0].inertia_diag)), true, false);
+      c->body->setBaseWorldTransform(toBt(X_WR * groups[0].X_RC));
+      chains.push_back(std::move(c));
+    }
+    chain_of_q.assign(m.nq(), -1);
+    mb_link_of_q.assign(m.nq(), -1);
+    for (std::size_t gi = 1; gi < groups.size(); ++gi) {
+      const RigidGroup& g = groups[gi];
+      btMultiBody& body = *chains[static_cast<std::size_t>(g.chain)]->body;
       const Joint& joint = m.joints[g.joint];
       const RigidGroup& pg = groups[g.parent_group];
       const Eigen::Isometry3d X_PRJ = X_RL[joint.parent_link] * joint.X_PJ;  // joint frame in the parent root frame
@@ -274,27 +328,31 @@ struct Simulation::Impl {
       const btVector3 pivot_to_com = toBt(Eigen::Vector3d(-offset_b.translation()));
       const int parent_mb = pg.mb_link;
       if (joint.type == JointType::Prismatic)
-        multibody->setupPrismatic(g.mb_link, g.mass, toBt(Eigen::Vector3d(g.inertia_diag)), parent_mb, rq, axis,
-                                  parent_com_to_pivot, pivot_to_com, true);
+        body.setupPrismatic(g.mb_link, g.mass, toBt(Eigen::Vector3d(g.inertia_diag)), parent_mb, rq, axis,
+                            parent_com_to_pivot, pivot_to_com, true);
       else
-        multibody->setupRevolute(g.mb_link, g.mass, toBt(Eigen::Vector3d(g.inertia_diag)), parent_mb, rq, axis,
-                                 parent_com_to_pivot, pivot_to_com, true);
+        body.setupRevolute(g.mb_link, g.mass, toBt(Eigen::Vector3d(g.inertia_diag)), parent_mb, rq, axis,
+                           parent_com_to_pivot, pivot_to_com, true);
+      chain_of_q[joint.q_index] = g.chain;
       mb_link_of_q[joint.q_index] = g.mb_link;
     }
-    multibody->finalizeMultiDof();
-    // A fixed base and no kinematic links: what the joints' rows need (joint_space_inertia.h).
-    if (!JointSpaceInertia::supports(*multibody)) throw Error("Simulation", "the robot's multibody must have a fixed base");
-    multibody->setLinearDamping(0.0);
-    multibody->setAngularDamping(0.0);
-    multibody->setHasSelfCollision(false);
-    multibody->setCanSleep(false);
-    multibody->setUseGyroTerm(true);
+    for (auto& c : chains) {
+      btMultiBody& body = *c->body;
+      body.finalizeMultiDof();
+      // A fixed base and no kinematic links: what the joints' rows need (joint_space_inertia.h).
+      if (!JointSpaceInertia::supports(body)) throw Error("Simulation", "the robot's multibody must have a fixed base");
+      body.setLinearDamping(0.0);
+      body.setAngularDamping(0.0);
+      body.setHasSelfCollision(false);
+      body.setCanSleep(false);
+      body.setUseGyroTerm(true);
+    }
     for (int qi = 0; qi < m.nq(); ++qi)
       if (mb_link_of_q[qi] >= 0) {
-        multibody->setJointPos(mb_link_of_q[qi], q_initial[qi]);
-        multibody->setJointVel(mb_link_of_q[qi], 0.0);
+        bodyOfQ(qi).setJointPos(mb_link_of_q[qi], q_initial[qi]);
+        bodyOfQ(qi).setJointVel(mb_link_of_q[qi], 0.0);
       }
-    world->addMultiBody(multibody.get());
+    for (auto& c : chains) world->addMultiBody(c->body.get());
 
     // 4. Colliders: one compound per group with every collision shape of its links.
     for (std::size_t gi = 0; gi < groups.size(); ++gi) {
@@ -309,7 +367,9 @@ struct Simulation::Impl {
           child_link.push_back(l);
         }
       if (compound->getNumChildShapes() == 0) continue;
-      auto col = std::make_unique<btMultiBodyLinkCollider>(multibody.get(), g.mb_link);
+      // The base's collider belongs to the first chain: the base is fixed in every chain alike.
+      btMultiBody& body = *chains[static_cast<std::size_t>(std::max(g.chain, 0))]->body;
+      auto col = std::make_unique<btMultiBodyLinkCollider>(&body, g.mb_link);
       col->setCollisionShape(compound);
       col->setFriction(options.robot_friction);
       col->setRestitution(0.0);
@@ -322,20 +382,17 @@ struct Simulation::Impl {
       col->setActivationState(DISABLE_DEACTIVATION);
       if (gi == 0) {
         col->setCollisionFlags(col->getCollisionFlags() | btCollisionObject::CF_STATIC_OBJECT);
-        world->addCollisionObject(col.get(), btBroadphaseProxy::StaticFilter,
-                                  btBroadphaseProxy::AllFilter ^ btBroadphaseProxy::StaticFilter);
-        multibody->setBaseCollider(col.get());
+        world->addCollisionObject(col.get(), kRobotFilter,
+                                  btBroadphaseProxy::AllFilter ^ btBroadphaseProxy::StaticFilter ^ kRobotFilter);
+        body.setBaseCollider(col.get());
       } else {
-        world->addCollisionObject(col.get(), btBroadphaseProxy::DefaultFilter, btBroadphaseProxy::AllFilter);
-        multibody->getLink(g.mb_link).m_collider = col.get();
+        world->addCollisionObject(col.get(), kRobotFilter, btBroadphaseProxy::AllFilter ^ kRobotFilter);
+        body.getLink(g.mb_link).m_collider = col.get();
       }
       child_links[col.get()] = child_link;
       colliders.push_back(std::move(col));
     }
-    btAlignedObjectArray<btQuaternion> w2l;
-    btAlignedObjectArray<btVector3> lo;
-    multibody->forwardKinematics(w2l, lo);
-    multibody->updateCollisionObjectWorldTransforms(w2l, lo);
+    updateChainKinematics();
 
     // 5. Limits and motors. Motors start by holding the initial configuration with full effort.
     targets.assign(m.nq(), {});
@@ -344,17 +401,19 @@ struct Simulation::Impl {
       const int link = mb_link_of_q[qi];
       if (link < 0) continue;
       const Joint& joint = m.joints[m.q_joints[qi]];
+      Chain& chain = *chains[static_cast<std::size_t>(chain_of_q[qi])];
       if (joint.type != JointType::Continuous) {
-        constraints.emplace_back(new JointLimit(multibody.get(), link, joint.lower, joint.upper, &inertia));
+        constraints.emplace_back(new JointLimit(chain.body.get(), link, joint.lower, joint.upper, &chain.inertia));
         world->addMultiBodyConstraint(constraints.back().get());
       }
-      auto* motor = new JointMotor(multibody.get(), link, &inertia);
+      auto* motor = new JointMotor(chain.body.get(), link, &chain.inertia);
       constraints.emplace_back(motor);
       world->addMultiBodyConstraint(motor);
       motor_of_q[qi] = motor;
       targets[qi] = {q_initial[qi], 0.0, joint.max_effort, 0.2};
     }
-    stats.multibody_links = n_links;
+    stats.multibody_links = static_cast<int>(groups.size()) - 1;
+    stats.multibodies = static_cast<int>(chains.size());
   }
 
   void buildEnvironment(const Scene& scene) {
@@ -470,7 +529,7 @@ struct Simulation::Impl {
     for (int qi = 0; qi < model.nq(); ++qi) {
       const int l = mb_link_of_q[qi];
       if (l < 0) continue;
-      const double q = multibody->getJointPos(l), v = multibody->getJointVel(l);
+      const double q = jointPos(qi), v = jointVel(qi);
       if (!std::isfinite(q) || !std::isfinite(v)) return fail(SimStatus::NonFinite);
       if (std::abs(v) > options.max_angular_speed) return fail(SimStatus::Exploded);
     }
@@ -588,7 +647,7 @@ Eigen::VectorXd Simulation::jointPositions() const {
   const Impl& s = *impl_;
   Eigen::VectorXd q = s.q_initial;
   for (int qi = 0; qi < s.model.nq(); ++qi)
-    if (s.mb_link_of_q[qi] >= 0) q[qi] = s.multibody->getJointPos(s.mb_link_of_q[qi]);
+    if (s.mb_link_of_q[qi] >= 0) q[qi] = s.jointPos(qi);
   return q;
 }
 
@@ -596,7 +655,7 @@ Eigen::VectorXd Simulation::jointVelocities() const {
   const Impl& s = *impl_;
   Eigen::VectorXd v = Eigen::VectorXd::Zero(s.model.nq());
   for (int qi = 0; qi < s.model.nq(); ++qi)
-    if (s.mb_link_of_q[qi] >= 0) v[qi] = s.multibody->getJointVel(s.mb_link_of_q[qi]);
+    if (s.mb_link_of_q[qi] >= 0) v[qi] = s.jointVel(qi);
   return v;
 }
 
@@ -706,13 +765,10 @@ void Simulation::setConfiguration(const Eigen::VectorXd& q_full) {
   if (q_full.size() != s.model.nq()) throw Error("Simulation::setConfiguration", "expected " + std::to_string(s.model.nq()) + " values");
   for (int qi = 0; qi < s.model.nq(); ++qi)
     if (s.mb_link_of_q[qi] >= 0) {
-      s.multibody->setJointPos(s.mb_link_of_q[qi], q_full[qi]);
-      s.multibody->setJointVel(s.mb_link_of_q[qi], 0.0);
+      s.bodyOfQ(qi).setJointPos(s.mb_link_of_q[qi], q_full[qi]);
+      s.bodyOfQ(qi).setJointVel(s.mb_link_of_q[qi], 0.0);
     }
-  btAlignedObjectArray<btQuaternion> w2l;
-  btAlignedObjectArray<btVector3> lo;
-  s.multibody->forwardKinematics(w2l, lo);
-  s.multibody->updateCollisionObjectWorldTransforms(w2l, lo);
+  s.updateChainKinematics();
 }
 
 double Simulation::kinematicsMismatch() const {
@@ -722,7 +778,7 @@ double Simulation::kinematicsMismatch() const {
   for (std::size_t gi = 1; gi < s.groups.size(); ++gi) {
     const RigidGroup& g = s.groups[gi];
     const Eigen::Vector3d p_model = st.X_WL[g.root_link] * g.X_RC.translation();
-    const btMultibodyLink& link = s.multibody->getLink(g.mb_link);
+    const btMultibodyLink& link = s.chains[static_cast<std::size_t>(g.chain)]->body->getLink(g.mb_link);
     const btTransform& T = link.m_collider ? link.m_collider->getWorldTransform() : link.m_cachedWorldTransform;
     const Eigen::Vector3d p_bullet = toEigen(T.getOrigin());
     worst = std::max(worst, (p_model - p_bullet).norm());
@@ -752,7 +808,7 @@ void Simulation::restoreState(const SimState& st) {
     throw Error("Simulation::restoreState", "state does not belong to this simulation");
   setConfiguration(st.q);
   for (int qi = 0; qi < s.model.nq(); ++qi)
-    if (s.mb_link_of_q[qi] >= 0) s.multibody->setJointVel(s.mb_link_of_q[qi], st.qdot[qi]);
+    if (s.mb_link_of_q[qi] >= 0) s.bodyOfQ(qi).setJointVel(s.mb_link_of_q[qi], st.qdot[qi]);
   for (std::size_t i = 0; i < s.free_bodies.size(); ++i) {
     btRigidBody& b = *s.free_bodies[i];
     b.setWorldTransform(toBt(st.X_W_free[i] * s.X_CB_free[i].inverse()));

@@ -36,6 +36,15 @@
 //    inertias combined, then diagonalised); movable joints outside `SimOptions::active_joints`
 //    are locked the same way at their initial value. Every movable link must end up with mass
 //    > 0 and inertia > 0 (a massless btMultiBody link silently does not move).
+//  * One fixed-base btMultiBody per chain of free joints hanging from the locked base
+//    (`SimOptions::split_chains`): a bimanual task with the hip locked has two, the arms with
+//    their hands. With the base fixed their joint-space inertia is block-diagonal, so apart
+//    they move as they do together, but each solver row (a contact, a motor) then reads and
+//    updates the velocities of its own arm only: a wok replay's step 386 -> 291 us, the same
+//    verdicts (the notes have the figures). The runs are not identical: Bullet sweeps the
+//    joints' rows in an order that depends on the islands, and 50 sweeps leave an
+//    order-dependent residual of ~0.4 mrad (tests/physics/basic_physics_test.cpp). Robot
+//    colliders never collide with each other (self-collision is off, below), across chains too.
 //  * Joint limits are btMultiBodyJointLimitConstraints; actuators are btMultiBodyJointMotors,
 //    whose bound is an impulse per step: maxImpulse = effort * dt (recomputed from the effort
 //    in N m or N, so the effort means the same at any dt). A joint with effort 0 is limp.
@@ -92,6 +101,10 @@ struct SimOptions {
   /// Movable joints (q indices) the multibody keeps free; the others are locked at their
   /// initial value. Empty: all movable joints are free.
   std::vector<int> active_joints;
+  /// One btMultiBody per chain of free joints hanging from the locked base (both arms of a
+  /// bimanual task with the hip locked: two), instead of one for the whole robot. The same
+  /// dynamics (see the file comment), at about half the solver cost of a two-arm replay.
+  bool split_chains = true;
   /// Initial configuration (model.nq() values); empty: the scene's q_start.
   Eigen::VectorXd q_initial;
   ConvexDecompositionOptions decomposition;
@@ -130,7 +143,8 @@ struct SimStats {
   long steps = 0;
   double max_penetration = 0.0;  ///< m, deepest contact of any pair seen in any step
   int object_pieces = 0;         ///< convex pieces of the object's compound shape
-  int multibody_links = 0;       ///< links of the btMultiBody after merging and locking
+  int multibody_links = 0;       ///< links of the btMultiBodies after merging and locking
+  int multibodies = 0;           ///< btMultiBodies of the robot (SimOptions::split_chains)
   long object_resting_steps = 0; ///< steps the object spent at rest (restObject)
 };
 

@@ -132,6 +132,53 @@ TEST(Multibody, LockedJointsStayPut) {
   EXPECT_LT(sim.kinematicsMismatch(), 1e-9);
 }
 
+// Both arms and hands of a bimanual task (hip locked) hang from the locked base apart: as two
+// multibodies (SimOptions::split_chains) they move as they do as one, because their joint-space
+// inertia is block-diagonal. What differs is the order in which the solver sweeps the joints'
+// rows (Bullet sorts them by island, and its sort is not stable), and 50 sweeps leave a residual
+// that depends on the order: in either run the fingers' motors hold their targets to within
+// ~0.4 mrad, and the two runs differ by about that much. The bound, 1 mrad, is a fifth of the
+// replay's tracking bound (5 mrad, tracking_test.cpp); a coupling or a lost row between the arms
+// would show up as the arms' 0.4 rad motion.
+TEST(Multibody, TwoArmsApartMoveAsTheyDoTogether) {
+  Scene scene = *loadScene(test::sourcePath("scenes/sideboard_wok.yaml"));
+  scene.environment.clear();                                  // nothing to bump into
+  scene.object.X_WO.translation() += Eigen::Vector3d(3, 0, 0);  // nor the wok
+  const auto& robot = *scene.robot;
+  const auto& model = robot.model;
+  std::vector<int> arms, joints;
+  for (const std::string& g : {"left_arm", "right_arm"})
+    for (int q : robot.groups.at(g).q_indices) arms.push_back(q);
+  joints = arms;
+  for (const std::string& h : {"left", "right"})
+    for (int q : robot.findHand(h)->fingerQIndices()) joints.push_back(q);
+  auto run = [&](bool split, int* multibodies) {
+    SimOptions so;
+    so.active_joints = joints;
+    so.split_chains = split;
+    Simulation sim(scene, model, so);
+    *multibodies = sim.stats().multibodies;
+    std::vector<Eigen::VectorXd> trajectory;
+    for (int k = 0; k < 1500; ++k) {
+      const double s = std::min(1.0, k / 1000.0);
+      for (int q : arms) sim.setJointTarget(q, scene.q_start[q] + 0.4 * s, 0.0, model.joints[model.q_joints[q]].max_effort);
+      EXPECT_EQ(sim.step(), SimStatus::Ok);
+      if (k % 100 == 99) trajectory.push_back(sim.jointPositions());
+    }
+    EXPECT_LT(sim.kinematicsMismatch(), 1e-9);
+    return trajectory;
+  };
+  int apart = 0, together = 0;
+  const auto a = run(true, &apart), b = run(false, &together);
+  EXPECT_EQ(apart, 2);
+  EXPECT_EQ(together, 1);
+  double worst = 0.0, moved = 0.0;
+  for (std::size_t i = 0; i < a.size(); ++i) worst = std::max(worst, (a[i] - b[i]).cwiseAbs().maxCoeff());
+  for (int q : arms) moved = std::max(moved, std::abs(a.back()[q] - scene.q_start[q]));
+  EXPECT_LT(worst, 1e-3);
+  EXPECT_GT(moved, 0.39);  // the arms did move
+}
+
 // Same input, same output, bit for bit: two fresh worlds stepped identically.
 TEST(Determinism, IdenticalRunsGiveIdenticalStates) {
   auto run = []() {
