@@ -69,6 +69,8 @@ class LiftTrial {
   std::vector<LiftHand> plannedHands(const std::string& where) const;
   GraspForceProblem forceProblem(const LiftCriterion& criterion, const std::vector<LiftHand>& hands) const;
   void balanceSqueeze(const GraspForceProblem& problem);
+  /// At the lift start: each finger joint's squeeze plus its share of the load (phase 4).
+  void loadTheGrip();
 
   bool approach();
   bool close();
@@ -119,6 +121,9 @@ class LiftTrial {
   /// Moves the hands' GCPs to their lift-start poses plus `offset` through the Cartesian controller.
   void moveHands(const std::vector<Eigen::Vector3d>& offset, const Eigen::Vector3d& vel);
   void checkDrop() {
+    if (phase_ == "lift")
+      for (std::size_t i = 0; i < X_HO_now_.size(); ++i)
+        v_.lift_slip_m = std::max(v_.lift_slip_m, (X_HO_now_[i].translation() - X_HO_lift_[i].translation()).norm());
     if (v_.drop_time_s) return;
     for (std::size_t i = 0; i < X_HO_now_.size() && !v_.drop_time_s; ++i)
       if ((X_HO_now_[i].translation() - X_HO_lift_[i].translation()).norm() > opt_.max_slip) {
@@ -184,6 +189,8 @@ LiftTrial::LiftTrial(const Scene& scene, const Plan& plan, const LiftTestOptions
   v_.squeeze = toString(opt.squeeze);
   if (!(opt.squeeze_floor >= 0.0 && opt.squeeze_floor <= 1.0))
     throw Error("squeeze_floor", "must be in [0, 1], got " + fmt(opt.squeeze_floor));
+  if (!(opt.load_coupling >= 0.0 && opt.load_coupling <= 10.0))
+    throw Error("load_coupling", "must be in [0, 10], got " + fmt(opt.load_coupling));
   {
     // The lift criterion's margin of the planned contacts, whatever criterion planned them: the
     // prediction the replay then tests (LiftVerdict::planned_lift_margin), by the planner's own
@@ -192,6 +199,11 @@ LiftTrial::LiftTrial(const Scene& scene, const Plan& plan, const LiftTestOptions
     const std::vector<LiftHand> hands = plannedHands(where);
     const LiftCriterion planners(scene_);
     v_.planned_lift_margin = solveGraspForces(forceProblem(planners, hands), planners.wrenches()).margin;
+    // The vertical wrench alone (the weight and the lift's acceleration, times the safety
+    // factor): the effort fraction at which the planned contacts hold it is the load's share of
+    // the grip (LiftTestOptions::load_coupling); none when they cannot hold it within the grip.
+    const double vertical = solveGraspForces(forceProblem(planners, hands), {planners.wrenches().front()}).margin;
+    v_.load_grip_fraction = vertical >= 1.0 ? 1.0 / vertical : 0.0;
     if (opt.squeeze == SqueezeMode::Balanced) {
       LiftCriterionOptions every_contact;
       every_contact.max_press_angle = std::numbers::pi;
@@ -334,6 +346,17 @@ void LiftTrial::balanceSqueeze(const GraspForceProblem& problem) {
   }
 }
 
+// Grip-load coupling (lift_trial.h, phase 4): the squeeze balances the hand's forces among
+// themselves and carries nothing; the lift puts the weight on the fingers, so each joint gets
+// on top the effort fraction at which the planned contacts hold the lift's vertical wrench. A
+// saturated squeeze is at the grip already.
+void LiftTrial::loadTheGrip() {
+  if (!(opt_.load_coupling > 0.0)) return;
+  const double added = opt_.load_coupling * v_.load_grip_fraction;
+  for (FingerCommand& c : fingers_) c.squeeze = std::min(c.effort, c.squeeze + added * c.effort);
+  commandFingers(&FingerCommand::closed, &FingerCommand::target, 1.0, 0.0);
+}
+
 bool LiftTrial::advance() {
   const bool ok = sim_->step() == SimStatus::Ok;
   if (measure_hands_) X_HO_now_ = objectInHands();
@@ -456,6 +479,7 @@ void LiftTrial::moveHands(const std::vector<Eigen::Vector3d>& offset, const Eige
 // 4. Lift: GCPs up along world z through damped least squares on the arm joints.
 bool LiftTrial::lift() {
   beginPhase("lift");
+  loadTheGrip();
   measure_hands_ = true;
   X_HO_now_ = objectInHands();
   track_ = true;
@@ -624,7 +648,7 @@ void classifyLiftOutcome(LiftVerdict& v, const LiftTestOptions& opt, double lift
     v.reason = "simulation fault: the object was thrown out of the hand in the " + v.failed_phase + " at t = " + fmt(*v.thrown_s) + " s";
   } else if (v.held) {
     v.failure = LiftFailure::None;
-    v.reason = "held";
+    v.reason = v.lift_slip_m > opt.max_slip ? "held, after moving " + fmt(v.lift_slip_m) + " m in the hand during the lift" : "held";
   } else if (v.closing_displacement_m > opt.max_slip) {
     v.failure = LiftFailure::PushedWhileClosing;
     v.failed_phase = "close";
@@ -676,6 +700,7 @@ void checkLiftTestArguments(const LiftTestOptions& o) {
   // Bullet's contacts need a step well below the fingers' contact time scale; 10 ms is where
   // the finger contacts of the test scenes stop resolving, 10 us makes a replay take hours.
   if (!(o.sim.time_step >= 1e-5 && o.sim.time_step <= 1e-2)) throw Error("--dt", "must be within [1e-5, 0.01] s");
+  if (!(o.load_coupling >= 0.0 && o.load_coupling <= 10.0)) throw Error("--load-coupling", "must be within [0, 10]");
 }
 
 LiftVerdict runLiftTest(const Scene& scene, const Plan& plan, const LiftTestOptions& opt, const std::string& where) {
@@ -768,6 +793,8 @@ std::string verdictToJson(const LiftVerdict& v) {
   j["hand_rise_commanded_m"] = v.hand_rise_commanded_m;
   j["lift_tracking_error_rad"] = v.lift_tracking_error_rad;
   j["rise_at_drop_m"] = v.rise_at_drop_m;
+  j["lift_slip_m"] = v.lift_slip_m;
+  j["load_grip_fraction"] = v.load_grip_fraction;
   j["thrown_s"] = orNull(v.thrown_s);
   nlohmann::ordered_json phases = nlohmann::ordered_json::object();
   for (const auto& [name, t] : v.phases) phases[name] = t;

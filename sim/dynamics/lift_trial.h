@@ -63,6 +63,18 @@
 //     (2 s) has passed; LiftVerdict::lift_overrun_s says how long. Measured on sideboard_wok
 //     seeds 1, 4 and 8 (lift criterion): the hands rose 84-87 mm in the profile's time and the
 //     verdict was arm_could_not_follow; driven on, they reach 99 mm and all three hold.
+//     Grip-load coupling (`load_coupling`, 1): as the lift starts, each finger joint presses
+//     with its squeeze effort plus the load's share of its grip, at most the grip. The share is
+//     LiftVerdict::load_grip_fraction, the effort fraction at which the planned contacts hold the
+//     lift criterion's vertical wrench (the weight and the lift's acceleration, times its safety
+//     factor), none when they cannot hold it within the grip. The balanced squeeze's forces cancel on the object and carry
+//     none of its weight: with the squeeze alone, objects the criterion predicted to hold slid
+//     out of fingers that pressed no harder once the lift loaded them. Humans raise the grip
+//     with the load in the same way (Johansson and Westling 1984). Measured by replaying the
+//     150 one-hand ARMAR-III plans of a 50-seed lift-criterion run: held 135 -> 140
+//     (kitchen_drawer_cup 44 -> 48, compare_free 42 -> 45, reference_can 49 -> 47); twice the
+//     share 138, the full grip from the lift start on 134; panda_table_mug 41 of 44 either way.
+//     A saturated squeeze is at the grip already (bimanual grasps, the negative tests' hands).
 //  5. hold     — `hold_time` (3 s) with the arm still. It ends early when its outcome is
 //     settled (`end_hold_when_settled`): checked every `settled_window` (0.5 s), the object
 //     moved less than 0.05 mm and turned less than 0.05 deg in every hand over the window, and at
@@ -126,6 +138,10 @@ struct LiftTestOptions {
   /// Balanced: the effort of a finger joint that carries no planned contact (and the least of
   /// any), as a fraction of its grip effort, in [0, 1].
   double squeeze_floor = 0.03;
+  /// From the lift start each finger joint presses with its squeeze effort plus this times
+  /// LiftVerdict::load_grip_fraction of its grip, at most its grip (phase 4); 0: the squeeze
+  /// alone, as before the lift.
+  double load_coupling = 1.0;
   double squeeze_margin = 0.3;             ///< rad past the planned closed value (revolute fingers)
   /// m past the planned closed value (prismatic fingers): 1 cm asks the motor for
   /// kp * 0.01 m / dt = 2 m/s, ten times the fingers' speed, so it stays saturated at the grip
@@ -203,7 +219,17 @@ struct LiftVerdict {
   double rise_m = 0.0;        ///< object rise from the lift start to the end
   double slip_m = 0.0;        ///< max displacement relative to a hand during hold (+ shake), over the hands
   double rotation_deg = 0.0;  ///< max rotation relative to a hand during hold (+ shake), over the hands
-  std::optional<double> drop_time_s;  ///< s after the lift start when the slip first exceeded max_slip
+  /// s after the lift start when the object was first more than max_slip from its lift-start
+  /// pose in a hand (lift or hold); null if it never was. A held verdict can have one: the object
+  /// moved that far in the hand during the lift and was held from there (lift_slip_m).
+  std::optional<double> drop_time_s;
+  /// m, the farthest the object moved in a hand during the lift (from its pose there at the lift
+  /// start, the largest over the hands); slip_m is the same for the hold.
+  double lift_slip_m = 0.0;
+  /// The effort fraction of the grip at which the planned contacts hold the lift's vertical
+  /// wrench (1 / its lift margin), 0 when they cannot hold it within the grip: the load's share
+  /// that the lift adds to the squeeze (LiftTestOptions::load_coupling).
+  double load_grip_fraction = 0.0;
   double max_penetration_m = 0.0;
   double tracking_error_rad = 0.0;    ///< max |commanded - measured| of the arm joints, approach and lift
   double grip_force_n = 0.0;          ///< mean sum of hand -> object normal forces during the hold
@@ -234,7 +260,7 @@ struct LiftVerdict {
 
 /// Checks the options a user sets (`graspsim simulate`, the Python bindings' simulate()): the grip
 /// effort a finite number > 0, the hold time within [0, kMaxSimulatedSeconds], the time step
-/// within [1e-5, 0.01] s. Throws Error naming the option as the command line spells it.
+/// within [1e-5, 0.01] s, the load coupling within [0, 10]. Throws Error naming the option as the command line spells it.
 void checkLiftTestArguments(const LiftTestOptions& options);
 
 /// Runs the lift test (validates first, so it throws Error on bad input like the above).

@@ -192,12 +192,13 @@ TEST(Cli, DecompositionCacheOnDiskGivesTheSameReplay) {
 }
 
 TEST(Cli, SimulateAPlannedGrasp) {
-  const std::string scene = q(src("scenes/compare_free.yaml"));
+  // A lift-criterion plan that holds, also under --robustness (its .md file).
+  const std::string scene = q(src("scenes/kitchen_drawer_cup.yaml"));
   const auto dir = scratch();
-  const CliRun r = graspsim("simulate " + scene + " " + q(src("tests/physics/data/compare_free.plan.json")) +
+  const CliRun r = graspsim("simulate " + scene + " " + q(src("tests/physics/data/kitchen_drawer_cup.seed43.lift.plan.json")) +
                             " --json --frames " + q((dir / "frames").string()) + " --fps 2");
   ASSERT_EQ(r.code, 0) << r.out << r.err;
-  // 2 frames per simulated second over the whole replay (7.6 s): at least 14 PNG files.
+  // 2 frames per simulated second over the whole replay (8.1 s): at least 14 PNG files.
   int frames = 0;
   for (const auto& e : std::filesystem::directory_iterator(dir / "frames")) frames += e.path().extension() == ".png";
   EXPECT_GE(frames, 14);

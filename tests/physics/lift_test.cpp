@@ -213,6 +213,14 @@ TEST(LiftVerdictClassification, EachFailureByItsFirstRule) {
   held.held = true;
   held.rise_m = 0.1;
   EXPECT_EQ(failure(held), LiftFailure::None);
+  // Held after moving in the hand during the lift (a bimanual wok squeezed up between the
+  // hands): still held, and the reason says how far it moved.
+  LiftVerdict moved = held;
+  moved.drop_time_s = 0.3;
+  moved.lift_slip_m = 0.05;
+  classifyLiftOutcome(moved, o, lift);
+  EXPECT_EQ(moved.failure, LiftFailure::None);
+  EXPECT_NE(moved.reason.find("moving 0.05 m in the hand during the lift"), std::string::npos) << moved.reason;
   LiftVerdict deep = held;
   deep.max_penetration_m = 0.014;  // reference_can seed 15 (measured)
   EXPECT_EQ(failure(deep), LiftFailure::SimulationFault) << "a fault even when the object stayed";
@@ -352,6 +360,29 @@ TEST(LiftTest, DrawerCupPlannedGraspHolds) {
   // One finger with the others limp is no negative case here: the limp fingers are pushed onto
   // their open stops, which then oppose the active finger like a jaw, and the cup held with the
   // thumb, index, middle or ring finger alone (only the pinky alone dropped it).
+}
+
+// Grip-load coupling (lift_trial.h, phase 4) on a lift-criterion plan of the drawer (seed 43,
+// provenance in tests/physics/data/kitchen_drawer_cup.seed43.lift.plan.md): its planned contacts
+// hold the lift's vertical wrench at 32 % of the grip. The balanced squeeze's forces cancel on
+// the cup and carry none of its weight, so a lift whose fingers press no harder than the squeeze
+// lets the cup slide out (measured: slipped during the lift, 0 N in the hold, and the same in
+// all four --robustness variants). With the load's share of the grip added from the lift start
+// it is held (and in all four variants), the cup within 5 mm of where it was in the hand.
+TEST(LiftTest, TheLoadJoinsTheSqueezeAtTheLift) {
+  const std::string path = test::sourcePath("tests/physics/data/kitchen_drawer_cup.seed43.lift.plan.json");
+  const auto scene = loadScene(test::sourcePath("scenes/kitchen_drawer_cup.yaml"));
+  const Plan plan = loadPlan(path);
+  LiftTestOptions squeeze_only;
+  squeeze_only.load_coupling = 0.0;
+  const LiftVerdict alone = runLiftTest(*scene, plan, squeeze_only, path);
+  EXPECT_FALSE(alone.held) << alone.reason;
+  EXPECT_EQ(alone.failure, LiftFailure::SlippedDuringLift) << alone.reason;
+  const LiftVerdict loaded = runLiftTest(*scene, plan, LiftTestOptions{}, path);
+  EXPECT_TRUE(loaded.held) << loaded.reason;
+  EXPECT_NEAR(loaded.load_grip_fraction, 0.32, 0.01);
+  EXPECT_LT(loaded.slip_m, 0.005);
+  EXPECT_EQ(loaded.load_grip_fraction, alone.load_grip_fraction);  // a prediction, not a measurement
 }
 
 // The balanced squeeze against the saturated one on the same drawer plan: every motor at its

@@ -38,6 +38,7 @@ struct RunOptions {
   FrameOutput frames;
   std::string criterion = "force-closure";
   std::string squeeze = toString(LiftTestOptions{}.squeeze);
+  double load_coupling = LiftTestOptions{}.load_coupling;
   bool full_hold = false;
   ApproachRule approach = ApproachRule::kPaper;
 };
@@ -68,6 +69,11 @@ int runRun(const RunOptions& o) {
   rrt.approach_rule = o.approach;
   rrt.validate();  // before the scene is read: usage mistakes fail fast
   const SqueezeMode squeeze = squeezeModeFromName(o.squeeze, "--squeeze");
+  {
+    LiftTestOptions lift;
+    lift.load_coupling = o.load_coupling;
+    checkLiftTestArguments(lift);
+  }
   checkFrameOutput(o.frames);
   const auto scene = loadScene(o.scene);
   // Outputs can be written before the long work starts, and nothing an earlier run left in
@@ -99,6 +105,7 @@ int runRun(const RunOptions& o) {
 
   LiftTestOptions lift;
   lift.squeeze = squeeze;
+  lift.load_coupling = o.load_coupling;
   lift.end_hold_when_settled = !o.full_hold;
   std::optional<LiftFrameRecorder> recorder;
   if (!o.frames.dir.empty()) recorder.emplace(*scene, 1.0 / o.frames.fps);
@@ -128,6 +135,7 @@ void addRunCommand(CLI::App& root, int& exit_code) {
       ->capture_default_str();
   sub->add_option("--out", o->out, "Output directory")->capture_default_str();
   addSqueezeOption(*sub, o->squeeze);
+  addLoadCouplingOption(*sub, o->load_coupling);
   addFullHoldOption(*sub, o->full_hold);
   addApproachOption(*sub, o->approach);
   addFrameOptions(*sub, o->frames);

@@ -34,6 +34,7 @@ struct SimulateOptions {
   double record_interval = 1.0 / 30.0;
   std::string preshape;
   std::string squeeze = toString(LiftTestOptions{}.squeeze);
+  double load_coupling = LiftTestOptions{}.load_coupling;
   FrameOutput frames;
 };
 
@@ -45,6 +46,7 @@ int runSimulate(const SimulateOptions& o) {
   lo.end_hold_when_settled = !o.full_hold;
   lo.preshape = o.preshape;
   lo.squeeze = squeezeModeFromName(o.squeeze, "--squeeze");
+  lo.load_coupling = o.load_coupling;
   lo.sim.time_step = o.dt;
   checkLiftTestArguments(lo);
   checkFrameOutput(o.frames);
@@ -118,6 +120,7 @@ void addSimulateCommand(CLI::App& root, int& exit_code) {
                 "marginal (some do) or dropped (none do); exit 0 only when all hold");
   sub->add_option("--preshape", o->preshape, "Hand preshape during the approach (default: the plan's, else the hand's first)");
   addSqueezeOption(*sub, o->squeeze);
+  addLoadCouplingOption(*sub, o->load_coupling);
   addFullHoldOption(*sub, o->full_hold);
   addFrameOptions(*sub, o->frames);
   sub->callback([o, &exit_code] { exit_code = runSimulate(*o); });

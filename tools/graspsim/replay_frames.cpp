@@ -19,6 +19,13 @@ void addSqueezeOption(CLI::App& sub, std::string& squeeze) {
       ->capture_default_str();
 }
 
+void addLoadCouplingOption(CLI::App& sub, double& load_coupling) {
+  sub.add_option("--load-coupling", load_coupling,
+                 "From the lift start each finger presses with its squeeze plus this times the load's share of its grip "
+                 "(the effort fraction at which the planned contacts hold the lifted weight); 0: the squeeze alone")
+      ->capture_default_str();
+}
+
 void addFullHoldOption(CLI::App& sub, bool& full_hold) {
   sub.add_flag("--full-hold", full_hold,
                "Simulate the whole hold even when its outcome is settled (the object still in the hand, or dropped) "

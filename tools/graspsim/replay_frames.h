@@ -19,6 +19,8 @@ struct FrameOutput {
 
 /// --squeeze (the lift test's SqueezeMode by name) on a subcommand that replays plans.
 void addSqueezeOption(CLI::App& sub, std::string& squeeze);
+/// --load-coupling (LiftTestOptions::load_coupling).
+void addLoadCouplingOption(CLI::App& sub, double& load_coupling);
 /// --full-hold: LiftTestOptions::end_hold_when_settled off.
 void addFullHoldOption(CLI::App& sub, bool& full_hold);
 /// --frames, --fps, --camera, --video on a subcommand.

@@ -436,6 +436,7 @@ PYBIND11_MODULE(_graspsim, m) {
       .def_property_readonly("slip_m", [](const SimulationResult& r) { return r.verdict.slip_m; })
       .def_property_readonly("rotation_deg", [](const SimulationResult& r) { return r.verdict.rotation_deg; })
       .def_property_readonly("drop_time_s", [](const SimulationResult& r) { return r.verdict.drop_time_s; })
+      .def_property_readonly("lift_slip_m", [](const SimulationResult& r) { return r.verdict.lift_slip_m; })
       .def_property_readonly("grip_force_n", [](const SimulationResult& r) { return r.verdict.grip_force_n; })
       .def_property_readonly("hand_contacts", [](const SimulationResult& r) { return r.verdict.hand_contacts; })
       .def_property_readonly("planned_contacts", [](const SimulationResult& r) { return r.verdict.planned_contacts; })
@@ -476,8 +477,9 @@ PYBIND11_MODULE(_graspsim, m) {
       "simulate",
       [](std::shared_ptr<Scene> scene, const Plan& plan, bool shake, std::optional<double> grip_effort, double dt, double hold,
          const std::string& preshape, bool robustness, bool record, double record_interval, const std::string& squeeze,
-         bool full_hold, const std::string& where) {
+         bool full_hold, const std::string& where, double load_coupling) {
         LiftTestOptions lo;
+        lo.load_coupling = load_coupling;
         lo.end_hold_when_settled = !full_hold;
         lo.squeeze = squeezeModeFromName(squeeze, "squeeze");
         lo.shake = shake;
@@ -510,6 +512,7 @@ PYBIND11_MODULE(_graspsim, m) {
       py::arg("dt") = LiftTestOptions{}.sim.time_step, py::arg("hold") = LiftTestOptions{}.hold_time, py::arg("preshape") = "",
       py::arg("robustness") = false, py::arg("record") = false, py::arg("record_interval") = 1.0 / 30.0,
       py::arg("squeeze") = toString(LiftTestOptions{}.squeeze), py::arg("full_hold") = false, py::arg("where") = "plan",
+      py::arg("load_coupling") = LiftTestOptions{}.load_coupling,
       "Replays the plan in Bullet (as `graspsim simulate`): approach, close, settle, lift, hold; returns the Verdict");
 
   // ---- Rendering ---------------------------------------------------------------------------
