@@ -1,13 +1,14 @@
 // Benchmark: the grasp-and-lift test (approach, close, settle, lift 0.1 m, hold 3 s) in wall
 // time against simulated time. Counters: sim_s (simulated seconds), rtf (real-time factor =
-// simulated / wall; the target is >= 10 for the drawer scene), us_per_step, held, and
+// simulated / wall; the target is >= 10 for every replay), us_per_step, held, and
 // rest_s (simulated seconds the object spent at rest before the hand reached it). Plans come
 // from the physics suite's data: the drawer scene replays a real Grasp-RRT plan (seed 104, a
 // rim grasp that drops; provenance next to it) and the grasp fixture's hook without a thumb,
 // which drops too (no drawer plan that holds exists yet: the cost differs from a held replay in
 // the hold phase, where the cup stands on the drawer bottom instead of hanging in the hand);
 // the spray bottle a Grasp-RRT plan that holds, the wok a hand-made
-// bimanual plan that holds (two arms and hands, 14 + 20 joints free, a 198-piece object).
+// bimanual plan that holds (two arms and hands, 14 + 20 joints free, a 198-piece object), with
+// each arm a multibody of its own (the default) and with the whole robot as one.
 // Also the cost of one step with everything at rest. Never asserts.
 
 #include <benchmark/benchmark.h>
@@ -23,12 +24,14 @@ using namespace graspsim;
 
 /// approach_savings false: the object is simulated at rest and the approach runs the full
 /// solver iterations (lift_trial.h), the replay as it was before those two savings.
+/// split_chains false: the whole robot as one multibody (simulation.h), as before the split.
 void liftTest(benchmark::State& state, const char* scene_file, const char* plan_file, double dt,
-              bool approach_savings = true) {
+              bool approach_savings = true, bool split_chains = true) {
   const auto scene = loadScene(std::string(GRASPSIM_SOURCE_DIR) + "/" + scene_file);
   const Plan plan = loadPlan(std::string(GRASPSIM_SOURCE_DIR) + "/" + plan_file);
   LiftTestOptions o;
   o.sim.time_step = dt;
+  o.sim.split_chains = split_chains;
   if (!approach_savings) {
     o.rest_object = false;
     o.approach_iterations = 0;
@@ -66,6 +69,9 @@ void BM_LiftTest_SprayBottle(benchmark::State& s) {
 }
 void BM_LiftTest_WokBimanual(benchmark::State& s) {
   liftTest(s, "scenes/sideboard_wok.yaml", "tests/physics/data/sideboard_wok.bimanual.plan.json", 1e-3);
+}
+void BM_LiftTest_WokBimanual_OneMultibody(benchmark::State& s) {
+  liftTest(s, "scenes/sideboard_wok.yaml", "tests/physics/data/sideboard_wok.bimanual.plan.json", 1e-3, true, false);
 }
 // The same at 2 ms steps, for comparison (not the default: see simulation.h).
 void BM_LiftTest_DrawerCup_2ms(benchmark::State& s) {
@@ -114,6 +120,7 @@ BENCHMARK(BM_LiftTest_DrawerCupSeed104_NoApproachSavings)->Unit(benchmark::kSeco
 BENCHMARK(BM_LiftTest_DrawerCup)->Unit(benchmark::kSecond)->Iterations(1);
 BENCHMARK(BM_LiftTest_SprayBottle)->Unit(benchmark::kSecond)->Iterations(1);
 BENCHMARK(BM_LiftTest_WokBimanual)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK(BM_LiftTest_WokBimanual_OneMultibody)->Unit(benchmark::kSecond)->Iterations(1);
 BENCHMARK(BM_LiftTest_DrawerCup_2ms)->Unit(benchmark::kSecond)->Iterations(1);
 BENCHMARK(BM_Step_DrawerAtRest)->Unit(benchmark::kMicrosecond);
 BENCHMARK_MAIN();
