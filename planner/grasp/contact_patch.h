@@ -27,6 +27,7 @@
 // (atan 0.6 = 31 deg): a surface sloping away from the face faster than that is one the face
 // slides off rather than presses.
 
+#include <numbers>
 #include <vector>
 
 #include "collision/collision_world.h"
@@ -41,7 +42,7 @@ struct ContactPatchOptions {
   double min_spacing = 0.002;  ///< m: samples closer than this to a chosen one add nothing
   /// rad (30 deg): the largest angle between a sample face's inward normal and the object's
   /// normal at which the face still lies against the surface (file comment).
-  double max_tangent_angle = 0.5235987755982988;
+  double max_tangent_angle = std::numbers::pi / 6;
 };
 
 /// The patch contacts of `link` at the world's current configuration (empty if none of its

@@ -31,7 +31,6 @@
 //   links' own weight on their motors. Only part: ARMAR-III's finger links weigh 0.5 kg each,
 //   which can take up to ~0.14 N m of a distal joint's 0.6 N m and ~0.4 N m of a proximal
 //   joint's 1.0 N m, depending on the finger's pose (not modelled; see grasp_force_lp.h).
-
 //
 // The press rule, for hands whose contacts are patches (flat pads, contact_model: patch): a
 // contact on a finger link enters the LP only where the finger's closing motion at the contact

@@ -120,16 +120,18 @@ class LiftTrial {
   bool advance();
   /// Moves the hands' GCPs to their lift-start poses plus `offset` through the Cartesian controller.
   void moveHands(const std::vector<Eigen::Vector3d>& offset, const Eigen::Vector3d& vel);
+  /// The object's distance in each hand from its lift-start pose: the lift's largest
+  /// (lift_slip_m), and the first time it exceeds max_slip (drop_time_s).
   void checkDrop() {
-    if (phase_ == "lift")
-      for (std::size_t i = 0; i < X_HO_now_.size(); ++i)
-        v_.lift_slip_m = std::max(v_.lift_slip_m, (X_HO_now_[i].translation() - X_HO_lift_[i].translation()).norm());
-    if (v_.drop_time_s) return;
-    for (std::size_t i = 0; i < X_HO_now_.size() && !v_.drop_time_s; ++i)
-      if ((X_HO_now_[i].translation() - X_HO_lift_[i].translation()).norm() > opt_.max_slip) {
+    const bool lifting = phase_ == "lift";
+    for (std::size_t i = 0; i < X_HO_now_.size(); ++i) {
+      const double moved = (X_HO_now_[i].translation() - X_HO_lift_[i].translation()).norm();
+      if (lifting) v_.lift_slip_m = std::max(v_.lift_slip_m, moved);
+      if (!v_.drop_time_s && moved > opt_.max_slip) {
         v_.drop_time_s = sim_->time() - t_lift0_;
         v_.rise_at_drop_m = sim_->objectPose().translation().z() - z_obj_lift0_;
       }
+    }
   }
   /// How far (m) and how much (deg) the object moved in a hand from pose `from` to pose `to`.
   static std::pair<double, double> motionInHand(const Eigen::Isometry3d& from, const Eigen::Isometry3d& to) {
@@ -198,11 +200,12 @@ LiftTrial::LiftTrial(const Scene& scene, const Plan& plan, const LiftTestOptions
     // leaves those out of the prediction): they are where the fingers will touch.
     const std::vector<LiftHand> hands = plannedHands(where);
     const LiftCriterion planners(scene_);
-    v_.planned_lift_margin = solveGraspForces(forceProblem(planners, hands), planners.wrenches()).margin;
+    const GraspForceProblem planned = forceProblem(planners, hands);
+    v_.planned_lift_margin = solveGraspForces(planned, planners.wrenches()).margin;
     // The vertical wrench alone (the weight and the lift's acceleration, times the safety
     // factor): the effort fraction at which the planned contacts hold it is the load's share of
     // the grip (LiftTestOptions::load_coupling); none when they cannot hold it within the grip.
-    const double vertical = solveGraspForces(forceProblem(planners, hands), {planners.wrenches().front()}).margin;
+    const double vertical = solveGraspForces(planned, {planners.wrenches().front()}).margin;
     v_.load_grip_fraction = vertical >= 1.0 ? 1.0 / vertical : 0.0;
     if (opt.squeeze == SqueezeMode::Balanced) {
       LiftCriterionOptions every_contact;

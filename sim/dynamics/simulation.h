@@ -40,8 +40,8 @@
 //    (`SimOptions::split_chains`): a bimanual task with the hip locked has two, the arms with
 //    their hands. With the base fixed their joint-space inertia is block-diagonal, so apart
 //    they move as they do together, but each solver row (a contact, a motor) then reads and
-//    updates the velocities of its own arm only: a wok replay's step 386 -> 291 us, the same
-//    verdicts (the notes have the figures). The runs are not identical: Bullet sweeps the
+//    updates the velocities of its own arm only: bench_sim's wok replay 2.6x -> 3.5x real time
+//    (median of 3), the same verdicts (the notes have the figures). The runs are not identical: Bullet sweeps the
 //    joints' rows in an order that depends on the islands, and 50 sweeps leave an
 //    order-dependent residual of ~0.4 mrad (tests/physics/basic_physics_test.cpp). Robot
 //    colliders never collide with each other (self-collision is off, below), across chains too.

@@ -147,10 +147,10 @@ TEST(Multibody, TwoArmsApartMoveAsTheyDoTogether) {
   const auto& robot = *scene.robot;
   const auto& model = robot.model;
   std::vector<int> arms, joints;
-  for (const std::string& g : {"left_arm", "right_arm"})
+  for (const char* g : {"left_arm", "right_arm"})
     for (int q : robot.groups.at(g).q_indices) arms.push_back(q);
   joints = arms;
-  for (const std::string& h : {"left", "right"})
+  for (const char* h : {"left", "right"})
     for (int q : robot.findHand(h)->fingerQIndices()) joints.push_back(q);
   auto run = [&](bool split, int* multibodies) {
     SimOptions so;

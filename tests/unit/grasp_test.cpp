@@ -316,7 +316,9 @@ TEST(HandClosing, PadContactsPressAlongThePadWhereTheSurfaceIsTangent) {
     for (const auto& c : r.contacts) per_link[c.link].push_back(c);
     EXPECT_EQ(per_link.size(), 2u) << radius;
     for (const auto& [link, contacts] : per_link) {
-      if (radius > 0.01) EXPECT_EQ(static_cast<int>(contacts.size()), hand.patch_points) << "the can wall: a full patch";
+      if (radius > 0.01) {
+        EXPECT_EQ(static_cast<int>(contacts.size()), hand.patch_points) << "the can wall: a full patch";
+      }
       for (const auto& c : contacts) {
         EXPECT_LE(c.distance, HandClosingOptions().contact_distance);
         Eigen::Vector3d radial = c.p_W - centre;

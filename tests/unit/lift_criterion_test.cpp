@@ -65,16 +65,26 @@ TEST(LiftCriterion, WrenchSetIsTheLiftedWeightAndItsTilts) {
   EXPECT_NE(errorOf([&] { liftWrenchSet(0.0, up, Eigen::Vector3d::UnitX(), {}); }).find("mass"), std::string::npos);
 }
 
+/// The Panda-like gripper closed on the box between its pads (grasp_scenes.h).
+struct ClosedPinch {
+  std::shared_ptr<Scene> scene;
+  HandClosingResult closing;
+};
+ClosedPinch closedPinch() {
+  ClosedPinch p{boxBetweenThePads(), {}};
+  CollisionWorld world(p.scene);
+  p.closing = closeHand(world, p.scene->robot->hands.front(), p.scene->q_start);
+  return p;
+}
+
 // Two pads of 20 N (the hand description's grip) pinch a 0.25 kg box at mu = 0.6 x 0.8: the
 // vertical wrench is held by friction alone, so its margin is 2 mu F / W, W = m (g + a) 1.5,
 // up to the 8-sided pyramid's azimuth (an inscribed pyramid carries between cos(pi/8) and 1
 // of mu along a given tangent). The grip is what the hand description says: doubling it doubles
 // every margin, exactly (the LP is homogeneous).
 TEST(LiftCriterion, PadPinchMarginFollowsTheGrip) {
-  auto scene = boxBetweenThePads();
+  auto [scene, r] = closedPinch();
   const HandSpec& hand = scene->robot->hands.front();
-  CollisionWorld world(scene);
-  const HandClosingResult r = closeHand(world, hand, scene->q_start);
   ASSERT_EQ(r.contacts.size(), 2u * hand.patch_points);
   const Eigen::Vector3d jaw = scene->object.X_WO.linear().col(1);
   ASSERT_LT(std::abs(jaw.z()), 1e-6) << "the jaw axis is horizontal, so the weight is tangential to both pads";
@@ -108,10 +118,8 @@ TEST(LiftCriterion, PadPinchMarginFollowsTheGrip) {
 // margins are the pinch's. Without the rule the LP prices such a contact's normal force by the
 // little joint torque it costs: under the bottom it pushes the box up for almost nothing.
 TEST(LiftCriterion, PadSideContactsAreLeftOut) {
-  auto scene = boxBetweenThePads();
+  const auto [scene, r] = closedPinch();
   const HandSpec& hand = scene->robot->hands.front();
-  CollisionWorld world(scene);
-  const HandClosingResult r = closeHand(world, hand, scene->q_start);
   ASSERT_EQ(r.contacts.size(), 2u * hand.patch_points);
   const Eigen::Vector3d up = Eigen::Vector3d::UnitZ();
   ASSERT_GT(std::abs(scene->object.X_WO.linear().col(2).dot(up)), 0.999) << "the fingers point down";
@@ -203,10 +211,8 @@ TEST(LiftCriterion, FingerJacobiansMatchFiniteDifferences) {
 // The same pad pinch is force closure at any mass, but a 25 kg box is 100x the one that held
 // with a margin of ~5: the lift criterion rejects it, force closure does not.
 TEST(LiftCriterion, EvaluatorAcceptsByTheMarginUnderTheLiftCriterion) {
-  auto scene = boxBetweenThePads();
+  const auto [scene, r] = closedPinch();
   const HandSpec& hand = scene->robot->hands.front();
-  CollisionWorld world(scene);
-  const HandClosingResult r = closeHand(world, hand, scene->q_start);
   OwsCache cache;
   const GraspEvaluator fc(*scene, {}, cache);
   const GraspScore a = fc.score(r.contacts), b = fc.score(hand, r.q, r.contacts);

@@ -68,12 +68,11 @@ int runRun(const RunOptions& o) {
   rrt.evaluation.criterion = parseGraspCriterion(o.criterion, "--criterion");
   rrt.approach_rule = o.approach;
   rrt.validate();  // before the scene is read: usage mistakes fail fast
-  const SqueezeMode squeeze = squeezeModeFromName(o.squeeze, "--squeeze");
-  {
-    LiftTestOptions lift;
-    lift.load_coupling = o.load_coupling;
-    checkLiftTestArguments(lift);
-  }
+  LiftTestOptions lift;
+  lift.squeeze = squeezeModeFromName(o.squeeze, "--squeeze");
+  lift.load_coupling = o.load_coupling;
+  lift.end_hold_when_settled = !o.full_hold;
+  checkLiftTestArguments(lift);
   checkFrameOutput(o.frames);
   const auto scene = loadScene(o.scene);
   // Outputs can be written before the long work starts, and nothing an earlier run left in
@@ -103,10 +102,6 @@ int runRun(const RunOptions& o) {
   std::cout << "validate: " << (problems.empty() ? "valid" : problems.front()) << '\n';
   if (!problems.empty()) return 1;
 
-  LiftTestOptions lift;
-  lift.squeeze = squeeze;
-  lift.load_coupling = o.load_coupling;
-  lift.end_hold_when_settled = !o.full_hold;
   std::optional<LiftFrameRecorder> recorder;
   if (!o.frames.dir.empty()) recorder.emplace(*scene, 1.0 / o.frames.fps);
   if (recorder) recorder->attach(lift);
