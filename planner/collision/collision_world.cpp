@@ -663,6 +663,21 @@ CollisionWorld::SurfaceQuery CollisionWorld::closestObjectPoint(const Eigen::Vec
   }
 }
 
+CollisionWorld::SurfaceQuery CollisionWorld::closestObjectPointWithin(const Eigen::Vector3d& p_W, double max_distance) const {
+  const ConcaveMesh& m = *impl_->object;
+  const Eigen::Vector3d p_M = m.X_WM.inverse() * p_W;
+  SurfaceQuery out;
+  PointQuery q(p_M);
+  const btVector3 c(p_M.x(), p_M.y(), p_M.z()), pad(max_distance, max_distance, max_distance);
+  // Every triangle within max_distance of p has its bounding box within the search box.
+  m.bvh->processAllTriangles(&q, c - pad, c + pad);
+  if (q.best_triangle < 0 || q.best_distance > max_distance) return out;
+  out.p_W = m.X_WM * q.best_point;
+  out.n_W = m.X_WM.linear() * contactNormal(p_M - q.best_point, q.best_distance, m.mesh->faceNormal(q.best_triangle));
+  out.distance = q.best_distance;
+  return out;
+}
+
 bool CollisionWorld::linkHitsEnvironment(int link) {
   const auto& lg = impl_->links[link];
   if (!lg.has_geometry()) return false;

@@ -140,6 +140,11 @@ class CollisionWorld {
     double distance = INFINITY;
   };
   SurfaceQuery closestObjectPoint(const Eigen::Vector3d& p_W) const;
+  /// The same if the object surface comes within `max_distance` of p_W, else a query with
+  /// distance = INFINITY. It searches only the box of that half size around p_W, where the
+  /// unbounded query starts at 1 cm and doubles its box until it finds a triangle: sampling a
+  /// finger link's surface for contacts (contact_patch.h), most samples are centimetres away.
+  SurfaceQuery closestObjectPointWithin(const Eigen::Vector3d& p_W, double max_distance) const;
 
   /// Number of configuration checks since construction (edge points included).
   long checkCount() const { return check_count_; }

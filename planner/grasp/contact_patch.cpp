@@ -41,8 +41,8 @@ std::vector<GraspContactPoint> contactPatch(const CollisionWorld& world, int lin
   for (const PlacedShape& ps : m.links[link].collision) {
     const Eigen::Isometry3d X_WS = X_WL * ps.pose;
     for (const SurfaceSample& s : surfaceGrid(ps.shape.toMesh(16), o.grid_divisions)) {
-      const auto q = world.closestObjectPoint(X_WS * s.p);
-      if (q.distance > o.distance) continue;
+      const auto q = world.closestObjectPointWithin(X_WS * s.p, o.distance);
+      if (!(q.distance <= o.distance)) continue;
       const Eigen::Vector3d face_n_W = -(X_WS.linear() * s.normal);
       if (q.n_W.dot(face_n_W) >= min_cos) candidates.push_back({link, q.p_W, face_n_W, q.distance});
       if (q.distance < closest.distance) closest = {link, q.p_W, q.n_W, q.distance};

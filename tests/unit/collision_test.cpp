@@ -296,6 +296,17 @@ TEST(CollisionWorld, ContactNormalAtAnEdgeLiesBetweenTheFaces) {
   n = world.closestObjectPoint({0.01, 0.6, 0.05 - gap});
   EXPECT_NEAR(n.distance, gap, 1e-12);
   EXPECT_LT(angle(n.n_W, Eigen::Vector3d::UnitZ()), tol) << n.n_W.transpose();
+
+  // The bounded query: the same answer where the surface is within its bound (the edge's
+  // diagonal point is sqrt(2) mm away), none where it is not, however near the bound.
+  const Eigen::Vector3d off_edge(0, 0.55 - gap, 0.05 + gap);
+  const auto all = world.closestObjectPoint(off_edge);
+  const auto within = world.closestObjectPointWithin(off_edge, 0.002);
+  EXPECT_EQ(within.distance, all.distance);
+  EXPECT_EQ(within.p_W, all.p_W);
+  EXPECT_EQ(within.n_W, all.n_W);
+  EXPECT_EQ(world.closestObjectPointWithin(off_edge, 0.0014).distance, INFINITY);
+  EXPECT_EQ(world.closestObjectPointWithin({0, 0.6, 0.5}, 0.002).distance, INFINITY);
 }
 
 TEST(ArmarCollision, DrawerSceneStartIsFreeAndCollisionsAreNamed) {
