@@ -36,6 +36,7 @@ std::vector<GraspContactPoint> contactPatch(const CollisionWorld& world, int lin
   // normal; and the closest sample of all, for a link that touches with an edge (file comment).
   const double min_cos = std::cos(o.max_tangent_angle);
   std::vector<GraspContactPoint> candidates;
+  std::vector<Eigen::Vector3d> surface_n;  ///< the object's normal at each candidate
   GraspContactPoint closest;
   closest.distance = std::numeric_limits<double>::infinity();
   for (const PlacedShape& ps : m.links[link].collision) {
@@ -44,10 +45,21 @@ std::vector<GraspContactPoint> contactPatch(const CollisionWorld& world, int lin
       const auto q = world.closestObjectPointWithin(X_WS * s.p, o.distance);
       if (!(q.distance <= o.distance)) continue;
       const Eigen::Vector3d face_n_W = -(X_WS.linear() * s.normal);
-      if (q.n_W.dot(face_n_W) >= min_cos) candidates.push_back({link, q.p_W, face_n_W, q.distance});
+      if (q.n_W.dot(face_n_W) >= min_cos) {
+        candidates.push_back({link, q.p_W, face_n_W, q.distance});
+        surface_n.push_back(q.n_W);
+      }
       if (q.distance < closest.distance) closest = {link, q.p_W, q.n_W, q.distance};
     }
   }
+  // A face with a sample that sees the surface within flat_angle lies flat on it and presses
+  // along its own normal; else it touches with its edge, along the closest points' normal
+  // (file comment).
+  const double flat_cos = std::cos(o.flat_angle);
+  bool flat = false;
+  for (std::size_t i = 0; i < candidates.size(); ++i) flat = flat || surface_n[i].dot(candidates[i].n_W) >= flat_cos;
+  if (!flat)
+    for (auto& c : candidates) c.n_W = closest.n_W;
   std::vector<GraspContactPoint> chosen;
   if (candidates.empty()) {
     if (std::isfinite(closest.distance)) chosen.push_back(closest);

@@ -338,6 +338,45 @@ TEST(HandClosing, PadContactsPressAlongThePadWhereTheSurfaceIsTangent) {
   }
 }
 
+/// A pad that touches a curved surface with its edge presses along the surface's normal there,
+/// not its own (contact_patch.h): the 30 mm bar moved 11 mm past the fingertips meets the pads'
+/// tip edges where its surface is turned asin(11 / 30) = 21.5 deg from the jaw axis, within the
+/// tangent angle (30 deg) but beyond the flat angle (15 deg). Along the pads' own normals the
+/// squeeze would look like a pinch straight across the bar; it is a wedge that pushes the bar
+/// out past the tips.
+TEST(HandClosing, PadEdgeOnACurvedSurfacePressesAlongTheSurfaceNormal) {
+  const double radius = 0.03, past_tips = 0.011;
+  auto scene = test::barBetweenThePads(radius);
+  const HandSpec& hand = scene->robot->hands.front();
+  RobotState s;
+  s.q = scene->q_start;
+  updateKinematics(scene->robot->model, scene->X_WR, s);
+  const Eigen::Isometry3d X_WT = framePose(scene->robot->model, s, hand.tcp_frame);  // at the fingertips
+  const Eigen::Vector3d along_fingers = X_WT.linear().col(2);
+  scene->object.X_WO.translation() = X_WT.translation() + past_tips * along_fingers;
+  CollisionWorld world(scene);
+  const HandClosingResult r = closeHand(world, hand, scene->q_start);
+  std::map<int, int> per_link;
+  const Eigen::Vector3d jaw = scene->object.X_WO.linear().col(0);  // the hand's y
+  const Eigen::Vector3d axis = scene->object.X_WO.linear().col(2);
+  const Eigen::Vector3d centre = scene->object.X_WO.translation();
+  const double expected_deg = std::asin(past_tips / radius) * 180 / M_PI;
+  for (const auto& c : r.contacts) {
+    ++per_link[c.link];
+    Eigen::Vector3d radial = c.p_W - centre;
+    radial -= radial.dot(axis) * axis;
+    radial.normalize();
+    // The bar's mesh (64 facets around) turns its normal up to 2.8 deg from the radial direction.
+    EXPECT_GT(c.n_W.dot(radial), std::cos(2.9 * M_PI / 180)) << "the bar's own normal";
+    const double from_jaw = std::acos(std::clamp(std::abs(c.n_W.dot(jaw)), 0.0, 1.0)) * 180 / M_PI;
+    EXPECT_NEAR(from_jaw, expected_deg, 3.0);
+    // Out of the bar, toward the palm: the pad's push (along -n) drives the bar past the tips.
+    EXPECT_LT(c.n_W.dot(along_fingers), -0.3) << "a wedge that opens past the tips";
+  }
+  EXPECT_EQ(per_link.size(), 2u) << "both pads touch";
+  for (const auto& [link, n] : per_link) EXPECT_GT(n, 1) << "a patch along the tip edge, not one point";
+}
+
 TEST(PathPruning, KeepsEndsAndOnlyValidEdges) {
   // A 2D path around a square obstacle [0.4, 0.6]^2: pruning may cut corners but never across it.
   auto blocked = [](const Eigen::VectorXd& p) { return p.x() > 0.4 && p.x() < 0.6 && p.y() > 0.4 && p.y() < 0.6; };
