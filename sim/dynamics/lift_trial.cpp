@@ -107,14 +107,26 @@ class LiftTrial {
   /// The finger targets move from one set of values to the other so that every joint arrives at
   /// the same time, the slowest at its velocity limit.
   bool ramp(double FingerCommand::*from, double FingerCommand::*to);
-  /// The object in every hand's base frame now (one forward kinematics). A bimanual grasp holds
-  /// only if the object stays put relative to both hands.
+  /// The object in every hand's base frame now (one forward kinematics), as the pose of a frame
+  /// fixed in the object at that hand's grasp centre (grasp_point_O_), so that its translation
+  /// is how far the object's material at the grasp moved in the hand, not a point a lever arm
+  /// away: the origin of the wok's mesh lies 0.2 m from either hand, where a 5 deg turn in the
+  /// hands reads as 1.7 cm of slip. A bimanual grasp holds only if the object stays put
+  /// relative to both hands.
   std::vector<Eigen::Isometry3d> objectInHands() const {
     const RobotState st = sim_->robotState();
     const Eigen::Isometry3d X_WO = sim_->objectPose();
     std::vector<Eigen::Isometry3d> out;
-    for (const HandSpec* h : hands_) out.push_back(framePose(model_, st, h->base_link).inverse() * X_WO);
+    for (std::size_t i = 0; i < hands_.size(); ++i)
+      out.push_back(framePose(model_, st, hands_[i]->base_link).inverse() * X_WO * Eigen::Translation3d(grasp_point_O_[i]));
     return out;
+  }
+  /// Fixes grasp_point_O_: each hand's GCP now, in the object frame.
+  void markGraspPoints() {
+    const RobotState st = sim_->robotState();
+    const Eigen::Isometry3d X_OW = sim_->objectPose().inverse();
+    grasp_point_O_.clear();
+    for (const HandSpec* h : hands_) grasp_point_O_.push_back(X_OW * framePose(model_, st, h->gcp_frame).translation());
   }
   /// One simulation step and its bookkeeping.
   bool advance();
@@ -173,6 +185,7 @@ class LiftTrial {
   Eigen::Isometry3d X_WO_close_ = Eigen::Isometry3d::Identity();  ///< the object when the hand starts closing
   bool measure_closing_ = false;
   std::vector<Eigen::Isometry3d> X_HO_now_, X_HO_lift_, X_HO_hold_;
+  std::vector<Eigen::Vector3d> grasp_point_O_;  ///< per hand, set at the lift start (objectInHands)
   std::vector<Eigen::Isometry3d> X_start_;  ///< the GCPs at the lift start
   double t_lift0_ = 0.0, z_obj_lift0_ = 0.0;
 };
@@ -484,6 +497,7 @@ bool LiftTrial::lift() {
   beginPhase("lift");
   loadTheGrip();
   measure_hands_ = true;
+  markGraspPoints();
   X_HO_now_ = objectInHands();
   track_ = true;
   std::vector<int> gcps;

@@ -86,7 +86,13 @@
 //
 // Verdict: held iff the object rose by >= 90 % of the lift height and, during the hold (and the
 // shake), its pose relative to each hand's base link (both, for bimanual plans) moved < 2 cm
-// and turned < 10 deg. The verdict explains itself (LiftFailure, classifyLiftOutcome): a
+// and turned < 10 deg; the move measured at the hand's grasp centre (its GCP at the lift start,
+// a point fixed in the object), where the object would slide out of the fingers. Measured at
+// the mesh's origin instead (the first version), a bimanual wok's origin 0.2 m from either hand
+// made any turn in the hands a slip: the 41 held woks of a 50-seed run moved 9 cm there
+// (median) during the lift, 2.7 cm at the grasp. The verdicts of 248 replays (the plans of seeds 1-50 of
+// reference_can, compare_free, panda_table_mug, sideboard_wok and sideboard_bowl_ketchup) were
+// the same under both but one bowl, which fell within the run-to-run spread of two-arm replays. The verdict explains itself (LiftFailure, classifyLiftOutcome): a
 // simulation fault (stopped, a contact deeper than 5 mm, the object thrown out of the still
 // hand) before any drop; then pushed while closing, the arm not following, left behind at the
 // lift start, slipped during the lift, slipped or turned in the hold. judgeRobustness replays a
@@ -217,7 +223,7 @@ struct LiftVerdict {
   std::string reason;         ///< "held", or why not ("object rose 0.001 m of 0.100 m", ...)
   SimStatus status = SimStatus::Ok;  ///< how the simulation ended (JSON: toString)
   double rise_m = 0.0;        ///< object rise from the lift start to the end
-  double slip_m = 0.0;        ///< max displacement relative to a hand during hold (+ shake), over the hands
+  double slip_m = 0.0;        ///< max displacement at a hand's grasp centre relative to the hand during hold (+ shake), over the hands
   double rotation_deg = 0.0;  ///< max rotation relative to a hand during hold (+ shake), over the hands
   /// s after the lift start when the object was first more than max_slip from its lift-start
   /// pose in a hand (lift or hold); null if it never was. A held verdict can have one: the object
