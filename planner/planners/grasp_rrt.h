@@ -102,7 +102,7 @@ struct GraspRrtOptions {
   Termination searchTermination() const;
   /// Throws Error naming the field for values no search can use: the termination (an anytime
   /// search is bounded by anytime_s), anytime_s, grasp_probability outside (0, 1], a negative or
-  /// non-finite evaluation.min_quality, evaluation.min_contacts below 2, edge_resolution_m or
+  /// non-finite evaluation.min_quality, evaluation.lift.min_margin not > 0, evaluation.min_contacts below 2, edge_resolution_m or
   /// solution_resolution_m outside [1e-4, 1] m. The hand, group and preshape are checked against
   /// the scene by the search.
   void validate() const;

@@ -277,6 +277,14 @@ TEST(Cli, PlanWithTheLiftCriterion) {
   ASSERT_TRUE(j["grasp"].contains("lift_margin"));
   EXPECT_GE(j["grasp"]["lift_margin"].get<double>(), 1.0);
   EXPECT_EQ(j["options"]["criterion_lift"].get<double>(), 1.0);
+  EXPECT_EQ(j["options"]["lift_min_margin"].get<double>(), 1.0);
+  // More headroom asked for: the grasp found has it.
+  const CliRun h = graspsim("plan " + scene + " --seed 3 --iterations 6000 --timeout 0 --criterion lift --min-lift-margin 1.5 --out " +
+                            q((dir / "lift15.json").string()));
+  ASSERT_EQ(h.code, 0) << h.err;
+  const auto jh = nlohmann::json::parse(slurp(dir / "lift15.json"));
+  EXPECT_GE(jh["grasp"]["lift_margin"].get<double>(), 1.5);
+  EXPECT_EQ(jh["options"]["lift_min_margin"].get<double>(), 1.5);
   const CliRun f = graspsim("plan " + scene + " --seed 3 --iterations 3000 --timeout 0 --out " + q((dir / "fc.json").string()));
   ASSERT_EQ(f.code, 0) << f.err;
   const auto k = nlohmann::json::parse(slurp(dir / "fc.json"));
@@ -284,12 +292,15 @@ TEST(Cli, PlanWithTheLiftCriterion) {
   EXPECT_FALSE(k["options"].contains("criterion_lift"));
   for (const std::string& bad : {std::string("plan ") + scene + " --criterion slip --iterations 5",
                                  std::string("plan ") + scene + " --criterion lift --planner rrt --iterations 5",
+                                 std::string("plan ") + scene + " --criterion lift --min-lift-margin 0 --iterations 5",
                                  std::string("simulate ") + scene + " " + q(src("tests/physics/data/compare_free.plan.json")) +
                                      " --grip-effort 0"}) {
     const CliRun r = graspsim(bad);
     EXPECT_EQ(r.code, 2) << bad << "\n" << r.err;
     EXPECT_EQ(r.errLines(), 1) << bad << "\n" << r.err;
-    EXPECT_TRUE(r.err.find("--criterion") != std::string::npos || r.err.find("--grip-effort") != std::string::npos) << r.err;
+    EXPECT_TRUE(r.err.find("--criterion") != std::string::npos || r.err.find("--grip-effort") != std::string::npos ||
+                r.err.find("--min-lift-margin") != std::string::npos)
+        << r.err;
   }
 }
 

@@ -37,6 +37,7 @@ struct BenchOptions {
   int runs = 50;
   unsigned long long seed = 1;
   double timeout = 10.0, min_quality = 0.0, grasp_probability = 0.1;
+  double min_lift_margin = LiftCriterionOptions{}.min_margin;
   BimanualPlanArgs bimanual;
   std::string criterion = "force-closure";
   ApproachRule approach = ApproachRule::kPaper;
@@ -88,6 +89,7 @@ int runBench(const BenchOptions& o) {
   rrt.termination.timeout_s = o.timeout;
   rrt.evaluation.min_quality = o.min_quality;
   rrt.evaluation.criterion = parseGraspCriterion(o.criterion, "--criterion");
+  rrt.evaluation.lift.min_margin = o.min_lift_margin;
   rrt.grasp_probability = o.grasp_probability;
   rrt.approach_rule = o.approach;
   const bool bimanual = useBimanualPlanner("grasp-rrt", *scene, o.hand);
@@ -168,6 +170,8 @@ void addBenchCommand(CLI::App& root, int& exit_code) {
   sub->add_option("--hand", o->hand, "Hand (default: the scene task's)");
   sub->add_option("--criterion", o->criterion, "Grasp acceptance: force-closure (the paper's) or lift (see plan --help)")
       ->check(CLI::IsMember({"force-closure", "lift"}))
+      ->capture_default_str();
+  sub->add_option("--min-lift-margin", o->min_lift_margin, "With --criterion lift: the lift margin a grasp needs (1: it holds the lift's wrenches within the grip; more asks for headroom)")
       ->capture_default_str();
   sub->add_option("--grasp-probability", o->grasp_probability,
                   "Grasp-RRT: probability of a grasp attempt per iteration (the authors' 0.1)")->capture_default_str();

@@ -39,6 +39,7 @@ struct RunOptions {
   std::string criterion = "force-closure";
   std::string squeeze = toString(LiftTestOptions{}.squeeze);
   double load_coupling = LiftTestOptions{}.load_coupling;
+  double min_lift_margin = LiftCriterionOptions{}.min_margin;
   bool full_hold = false;
   ApproachRule approach = ApproachRule::kPaper;
 };
@@ -66,6 +67,7 @@ int runRun(const RunOptions& o) {
   rrt.termination.max_iterations = o.iterations;
   rrt.evaluation.min_quality = o.min_quality;
   rrt.evaluation.criterion = parseGraspCriterion(o.criterion, "--criterion");
+  rrt.evaluation.lift.min_margin = o.min_lift_margin;
   rrt.approach_rule = o.approach;
   rrt.validate();  // before the scene is read: usage mistakes fail fast
   LiftTestOptions lift;
@@ -127,6 +129,8 @@ void addRunCommand(CLI::App& root, int& exit_code) {
   sub->add_option("--min-quality", o->min_quality, "Minimum grasp quality")->capture_default_str();
   sub->add_option("--criterion", o->criterion, "Grasp acceptance: force-closure (the paper's) or lift (see plan --help)")
       ->check(CLI::IsMember({"force-closure", "lift"}))
+      ->capture_default_str();
+  sub->add_option("--min-lift-margin", o->min_lift_margin, "With --criterion lift: the lift margin a grasp needs (1: it holds the lift's wrenches within the grip; more asks for headroom)")
       ->capture_default_str();
   sub->add_option("--out", o->out, "Output directory")->capture_default_str();
   addSqueezeOption(*sub, o->squeeze);
