@@ -42,6 +42,9 @@ add_library(graspsim_planner SHARED
   planners/baseline_common.cpp
   planners/stepwise_rrt.cpp
   planners/ik_rrt.cpp
+  control/retime.cpp
+  control/cartesian.cpp
+  control/lift_motion.cpp
 )
 add_library(graspsim::planner ALIAS graspsim_planner)
 set_target_properties(graspsim_planner PROPERTIES EXPORT_NAME planner OUTPUT_NAME graspsim_planner

@@ -3,8 +3,6 @@
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 find_package(PNG REQUIRED)
 add_library(graspsim_sim SHARED
-  control/retime.cpp
-  control/cartesian.cpp
   dynamics/mass_properties.cpp
   dynamics/convex_decomposition.cpp
   dynamics/decomposition_cache.cpp

@@ -11,6 +11,7 @@
 #include <set>
 
 #include "control/cartesian.h"
+#include "control/lift_motion.h"
 #include "control/retime.h"
 #include "core/arguments.h"
 #include "core/error.h"
@@ -502,42 +503,35 @@ bool LiftTrial::lift() {
   track_ = true;
   std::vector<int> gcps;
   for (const HandSpec* h : hands_) gcps.push_back(h->gcp_frame);
-  Eigen::VectorXd vmax_arm(arm_group_.size());
-  for (int c = 0; c < arm_group_.size(); ++c) vmax_arm[c] = vmaxOf(arm_group_.q_indices[c]);
-  ctl_ = std::make_unique<CartesianController>(model_, scene_.X_WR, arm_group_, gcps, vmax_arm, q_cmd_);
-  X_start_ = ctl_->framePoses();
-  const double lift = scene_.task.lift_height;
-  // The lift height as a one-dimensional rest-to-rest path: the same trapezoid as the approach.
-  const TimedPath profile = retimePath({Eigen::VectorXd::Zero(1), Eigen::VectorXd::Constant(1, lift)},
-                                       Eigen::VectorXd::Constant(1, opt_.lift_speed),
-                                       Eigen::VectorXd::Constant(1, opt_.lift_acceleration));
+  // The whole command is known before the lift starts (control/lift_motion.h): the same one the
+  // planner checks its grasps' lifts with.
+  LiftMotionOptions lo;
+  lo.height = scene_.task.lift_height;
+  lo.speed = opt_.lift_speed;
+  lo.acceleration = opt_.lift_acceleration;
+  lo.time_step = dt_;
+  lo.finish_time = opt_.lift_finish_time;
+  lo.finish_tolerance = opt_.lift_finish_tolerance;
+  const LiftMotion motion = commandLift(model_, scene_.X_WR, arm_group_, gcps, q_cmd_, lo);
+  const Eigen::VectorXd vmax_arm = liftVelocityLimits(model_, arm_group_);
+  X_start_ = CartesianController(model_, scene_.X_WR, arm_group_, gcps, vmax_arm, q_cmd_).framePoses();
   z_obj_lift0_ = sim_->objectPose().translation().z();
   X_HO_lift_ = X_HO_now_;
   t_lift0_ = sim_->time();
-  v_.lift_duration_s = profile.duration();
-  Eigen::VectorXd s(1), sdot(1);
+  v_.lift_duration_s = motion.profile_duration;
   bool ok = true;
-  for (long k = 1; ok && k <= steps(profile.duration()); ++k) {
-    profile.sample(k * dt_, s, sdot);
-    moveHands(std::vector<Eigen::Vector3d>(X_start_.size(), Eigen::Vector3d(0, 0, s[0])), Eigen::Vector3d(0, 0, sdot[0]));
+  double t_profile_end = sim_->time();
+  for (std::size_t k = 0; ok && k < motion.q.size(); ++k) {
+    q_cmd_ = motion.q[k];
+    qd_cmd_.setZero();
+    arm_group_.scatter(motion.qd[k], qd_cmd_);
+    commandArm();
     ok = advance();
     checkDrop();
+    if (static_cast<long>(k) + 1 <= motion.profile_steps) t_profile_end = sim_->time();
   }
-  // The profile's time is up; a controller that fell behind it (its joint velocities scaled down
-  // near a singular arm pose) keeps driving the hands to the lift height, as a real one would,
-  // for at most lift_finish_time.
-  auto shortOfHeight = [&] {
-    double worst = 0.0;
-    const std::vector<Eigen::Isometry3d> X = ctl_->framePoses();
-    for (std::size_t i = 0; i < X.size(); ++i) worst = std::max(worst, lift - (X[i].translation().z() - X_start_[i].translation().z()));
-    return worst;
-  };
-  const double t_profile_end = sim_->time();
-  for (long k = 1; ok && k <= steps(opt_.lift_finish_time) && shortOfHeight() > opt_.lift_finish_tolerance; ++k) {
-    moveHands(std::vector<Eigen::Vector3d>(X_start_.size(), Eigen::Vector3d(0, 0, lift)), Eigen::Vector3d::Zero());
-    ok = advance();
-    checkDrop();
-  }
+  // The controller where the lift left it, for the shake.
+  ctl_ = std::make_unique<CartesianController>(model_, scene_.X_WR, arm_group_, gcps, vmax_arm, q_cmd_);
   v_.lift_overrun_s = sim_->time() - t_profile_end;
   qd_cmd_.setZero();
   commandArm();
