@@ -214,6 +214,10 @@ struct GraspRrt::Impl {
     if (contacts >= o_.evaluation.min_contacts) stats_.extra["scores_with_enough_contacts"] += 1;
     g.score = acceptance_({g.closing, [&] { return evaluator_.score(hand_, g.closing.q, g.closing.contacts); },
                            [&] { return pathPassesSolutionCheck(node); }});
+    if (g.score.candidate && !armCanLift(node)) {
+      g.score.candidate = g.score.accepted = false;
+      stats_.extra["lift_motion_short"] += 1;
+    }
     if (g.score.candidate) stats_.extra[lift() ? "lift_candidate_grasps" : "force_closure_grasps"] += 1;
     if (g.score.accepted) {
       stats_.extra["accepted_grasps"] += 1;
@@ -230,6 +234,15 @@ struct GraspRrt::Impl {
   }
 
   bool lift() const { return o_.evaluation.criterion == GraspCriterion::kLift; }
+  /// GraspRrtOptions::lift_motion_min_rise: can the arm lift the hand from this node?
+  bool armCanLift(int node) const {
+    if (!lift() || !(o_.lift_motion_min_rise > 0.0)) return true;
+    LiftMotionOptions lo = o_.lift_motion;
+    lo.height = scene_->task.lift_height;
+    const LiftMotion m = commandLift(world_.model(), scene_->X_WR, group_, {hand_.gcp_frame},
+                                     validator_->fullConfiguration(tree_.node(node).q), lo);
+    return m.commanded_rise >= o_.lift_motion_min_rise * lo.height;
+  }
   /// What "better" means: ϱ (the paper), or the lift margin under the lift criterion (there ϱ is
   /// 0 for every grasp that holds without force closure). quality_over_time records the same.
   double rank(const GraspScore& s) const { return lift() ? s.lift_margin.value_or(0.0) : s.quality; }

@@ -25,6 +25,7 @@
 #include <string>
 #include <vector>
 
+#include "control/lift_motion.h"
 #include "core/termination.h"
 #include "grasp/approach.h"
 #include "grasp/grasp_evaluation.h"
@@ -96,6 +97,19 @@ struct GraspRrtOptions {
   HandClosingOptions closing;
   GraspEvaluationOptions evaluation;
   PruningOptions pruning;
+  /// Under the lift criterion, a grasp is accepted only if the arm can lift it: the lift test's
+  /// commanded lift (control/lift_motion.h, its defaults those of the lift test, the scene's
+  /// lift height) from the grasping configuration raises the GCP by at least this fraction of
+  /// the height (the lift test's verdict asks 0.9). 0: no check. The hand's own arm alone: a
+  /// bimanual grasp's two arms share no joints in our scenes, though the lift test scales both
+  /// arms' velocities together. Measured on lift-criterion runs, seeds 1-50: of reference_can's
+  /// and compare_free's 100 plans it changed only the two whose lift test had ended
+  /// arm_could_not_follow (commanded rise 86 and 88 mm, 5 and 4 of 10 joints at their limits;
+  /// two grasps refused in each), and both new plans held (47 -> 48 and 45 -> 46 of 50); on
+  /// kitchen_drawer_cup, panda_table_mug, sideboard_wok and sideboard_bowl_ketchup it refused
+  /// none.
+  double lift_motion_min_rise = 0.9;
+  LiftMotionOptions lift_motion;
 
   /// The termination planGraspRrt runs under: `termination`, its time-out replaced by anytime_s
   /// in an anytime search.

@@ -17,6 +17,8 @@
 #include "plan/plan.h"
 #include "robot/kinematics.h"
 #include "scene/scene.h"
+#include "control/lift_motion.h"
+#include "planners/grasp_rrt.h"
 #include "grasp_scenes.h"
 #include "test_util.h"
 
@@ -33,6 +35,54 @@ using test::sourcePath;
 TEST(LiftCriterion, DefaultsAreTheLiftTestsProfile) {
   EXPECT_EQ(LiftCriterionOptions{}.lift_acceleration, LiftTestOptions{}.lift_acceleration);
   EXPECT_EQ(LiftCriterionOptions{}.gravity, SimOptions{}.gravity);
+}
+
+// The planner checks its grasps' lifts with the lift test's own command (control/lift_motion.h);
+// the planner cannot include the simulator, so the defaults are kept equal here.
+TEST(LiftMotion, DefaultsAreTheLiftTests) {
+  const LiftMotionOptions m;
+  const LiftTestOptions t;
+  EXPECT_EQ(m.speed, t.lift_speed);
+  EXPECT_EQ(m.acceleration, t.lift_acceleration);
+  EXPECT_EQ(m.finish_time, t.lift_finish_time);
+  EXPECT_EQ(m.finish_tolerance, t.lift_finish_tolerance);
+  EXPECT_EQ(m.time_step, t.sim.time_step);
+  EXPECT_EQ(GraspRrtOptions{}.lift_motion_min_rise, t.min_rise_fraction);
+}
+
+// ARMAR-III's left arm and hip lift the GCP the full 0.10 m from the start configuration, keeping
+// its orientation; from a planned grasp of reference_can (seed 44 of a lift-criterion run, whose
+// lift test ended arm_could_not_follow) with five of the ten joints against their limits the
+// command stops short, as it did in the lift test (86 mm).
+TEST(LiftMotion, ArmAtItsLimitsCannotLift) {
+  const auto scene = loadScene(sourcePath("scenes/reference_can.yaml"));
+  const RobotModel& model = scene->robot->model;
+  const JointGroup& group = scene->robot->groups.at("torso_left_arm");
+  const int gcp = scene->robot->requireHand("left", "test").gcp_frame;
+  LiftMotionOptions o;
+  o.height = 0.10;
+  const LiftMotion free = commandLift(model, scene->X_WR, group, {gcp}, scene->q_start, o);
+  EXPECT_NEAR(free.commanded_rise, o.height, o.finish_tolerance);
+  EXPECT_EQ(free.q.size(), free.qd.size());
+  EXPECT_GE(static_cast<long>(free.q.size()), free.profile_steps);
+  RobotState end;
+  end.q = free.q.back();
+  updateKinematics(model, scene->X_WR, end);
+  RobotState start;
+  start.q = scene->q_start;
+  updateKinematics(model, scene->X_WR, start);
+  const Eigen::Isometry3d X0 = framePose(model, start, gcp), X1 = framePose(model, end, gcp);
+  EXPECT_LT(Eigen::AngleAxisd(X0.linear().transpose() * X1.linear()).angle(), 1e-3) << "orientation held";
+  EXPECT_LT((X1.translation() - X0.translation() - Eigen::Vector3d(0, 0, free.commanded_rise)).norm(), 1e-3) << "straight up";
+
+  Eigen::VectorXd q = scene->q_start;
+  Eigen::VectorXd g(10);
+  g << -0.044641, -0.7854, -0.350872, -1.065907, 0.2417, 1.8893, -2.1461, 1.2156, 0.055031, -0.430408;
+  group.scatter(g, q);
+  const LiftMotion stuck = commandLift(model, scene->X_WR, group, {gcp}, q, o);
+  EXPECT_LT(stuck.commanded_rise, 0.9 * o.height);
+  EXPECT_GT(stuck.commanded_rise, 0.05);
+  EXPECT_THROW(commandLift(model, scene->X_WR, group, {gcp}, q, LiftMotionOptions{.height = -1}), std::invalid_argument);
 }
 
 TEST(LiftCriterion, WrenchSetIsTheLiftedWeightAndItsTilts) {
