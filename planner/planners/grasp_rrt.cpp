@@ -405,7 +405,7 @@ void GraspRrtOptions::validate() const {
   if (!(evaluation.min_quality >= 0.0) || !std::isfinite(evaluation.min_quality))
     throw Error("evaluation.min_quality", "must be a finite number >= 0");
   if (!(evaluation.lift.min_margin > 0.0) || !std::isfinite(evaluation.lift.min_margin))
-    throw Error("evaluation.lift.min_margin (--min-lift-margin)", "must be a finite number > 0");
+    throw Error("evaluation.lift.min_margin", "must be a finite number > 0");
   if (!(grasp_probability > 0.0 && grasp_probability <= 1.0)) throw Error("grasp_probability", "must lie in (0, 1]");
   if (evaluation.min_contacts < 2) throw Error("evaluation.min_contacts", "must be at least 2");
   requireInRange("edge_resolution_m", edge_resolution_m, 1e-4, 1.0);

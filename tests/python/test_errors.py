@@ -55,6 +55,7 @@ def test_bad_options(can, cli_can_plan):
         (lambda: graspsim.plan(can, criterion="vibes"), "--criterion"),
         (lambda: graspsim.plan(can, hand="middle", iterations=5), "--hand: unknown hand 'middle'"),
         (lambda: graspsim.plan(can, planner="rrt", criterion="lift"), "--criterion: the baselines"),
+        (lambda: graspsim.plan(can, criterion="lift", min_lift_margin=0.0), "--min-lift-margin: must be a finite number > 0"),
         (lambda: can.robot.fk("no_such_group", [0.0]), "group: unknown group"),
         (lambda: can.robot.fk(can.groups["left"], [0.0]), "q: group 'torso_left_arm' has 10 joints, got 1 values"),
         (lambda: can.check([0.0, 1.0]), "q: the robot has 37 joints"),

@@ -32,6 +32,7 @@ inline const std::map<std::string, std::string>& optionFlags() {
       {"evaluation.min_quality", "--min-quality"},
       {"evaluation.min_contacts", "--min-contacts"},
       {"evaluation.criterion", "--criterion"},
+      {"evaluation.lift.min_margin", "--min-lift-margin"},
       // Bimanual and baseline settings.
       {"bimanual.min_contacts_per_hand", "--min-contacts-per-hand"},
       {"evaluation.min_contacts_per_hand", "--min-contacts-per-hand"},

@@ -379,7 +379,7 @@ PYBIND11_MODULE(_graspsim, m) {
          const std::string& preshape, double anytime, double grasp_probability, double edge_resolution,
          std::optional<int> min_contacts, bool save_search, bool deterministic, bool single_hand_force_closure,
          int min_contacts_per_hand, const std::string& grasps, const std::string& reachability, int grasp_count,
-         double ik_probability, const std::string& approach) {
+         double ik_probability, const std::string& approach, double min_lift_margin) {
         PlanRequest r;
         r.rrt.approach_rule = approachRuleFromName(approach, "--approach");
         r.planner = planner;
@@ -388,6 +388,7 @@ PYBIND11_MODULE(_graspsim, m) {
         r.rrt.termination.max_iterations = iterations;
         r.rrt.evaluation.criterion = parseGraspCriterion(criterion, "--criterion");
         r.rrt.evaluation.min_quality = min_quality;
+        r.rrt.evaluation.lift.min_margin = min_lift_margin;
         if (min_contacts) r.rrt.evaluation.min_contacts = *min_contacts;
         r.rrt.hand = hand;
         r.rrt.group = group;
@@ -414,7 +415,8 @@ PYBIND11_MODULE(_graspsim, m) {
       py::arg("min_quality"), py::arg("hand"), py::arg("group"), py::arg("preshape"), py::arg("anytime"),
       py::arg("grasp_probability"), py::arg("edge_resolution"), py::arg("min_contacts"), py::arg("save_search"),
       py::arg("deterministic"), py::arg("single_hand_force_closure"), py::arg("min_contacts_per_hand"), py::arg("grasps"),
-      py::arg("reachability"), py::arg("grasp_count"), py::arg("ik_probability"), py::arg("approach"));
+      py::arg("reachability"), py::arg("grasp_count"), py::arg("ik_probability"), py::arg("approach"),
+      py::arg("min_lift_margin"));
 
   m.def(
       "validate",
