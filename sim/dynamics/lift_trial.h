@@ -55,7 +55,9 @@
 //  4. lift     — the hands' GCPs move up along world z by the scene's lift height with a
 //     trapezoidal speed profile (<= `lift_speed` = 0.1 m/s) through the arm Jacobian (damped
 //     least squares on the union of the plan's groups, orientation held; position-controlled
-//     joints). Both hands together for bimanual plans. The controller scales its joint
+//     joints). Both hands together for bimanual plans. The whole command is computed before
+//     the lift (commandLift, planner/control/lift_motion.h), the same one with which the planner
+//     refuses grasps whose arm cannot lift them (GraspRrtOptions::lift_motion_min_rise). The controller scales its joint
 //     velocities down together when one would exceed its limit; near a singular arm pose it then
 //     falls behind the profile (a wok grasp: an elbow asked for 6 rad/s, everything slowed to
 //     16 %). When the profile's time is up the hands are driven on toward the lift height until
