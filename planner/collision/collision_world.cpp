@@ -643,39 +643,47 @@ CollisionReport CollisionWorld::check(const Eigen::VectorXd& q_full, const Check
   return {};
 }
 
+namespace {
+
+/// The closest of the mesh's triangles whose bounding boxes meet the box of half size `half`
+/// around p_M (mesh frame); best_triangle < 0 if none does.
+PointQuery closestInBox(const ConcaveMesh& m, const Eigen::Vector3d& p_M, double half) {
+  PointQuery q(p_M);
+  const btVector3 c(p_M.x(), p_M.y(), p_M.z()), pad(half, half, half);
+  m.bvh->processAllTriangles(&q, c - pad, c + pad);
+  return q;
+}
+
+/// A found triangle's point as the query's answer, in the world frame.
+CollisionWorld::SurfaceQuery surfaceAnswer(const ConcaveMesh& m, const Eigen::Vector3d& p_M, const PointQuery& q) {
+  CollisionWorld::SurfaceQuery out;
+  out.p_W = m.X_WM * q.best_point;
+  out.n_W = m.X_WM.linear() * contactNormal(p_M - q.best_point, q.best_distance, m.mesh->faceNormal(q.best_triangle));
+  out.distance = q.best_distance;
+  return out;
+}
+
+}  // namespace
+
 CollisionWorld::SurfaceQuery CollisionWorld::closestObjectPoint(const Eigen::Vector3d& p_W) const {
   const ConcaveMesh& m = *impl_->object;
   const Eigen::Vector3d p_M = m.X_WM.inverse() * p_W;
   const Eigen::Vector3d extent = toEigen(m.aabb_max - m.aabb_min);
-  SurfaceQuery out;
   // Grow the search box until it holds a triangle no farther than its half size.
   for (double r = 0.01;; r *= 2.0) {
-    PointQuery q(p_M);
-    const btVector3 c(p_M.x(), p_M.y(), p_M.z()), pad(r, r, r);
-    m.bvh->processAllTriangles(&q, c - pad, c + pad);
-    if (q.best_triangle >= 0 && (q.best_distance <= r || r > 4.0 * extent.norm() + 10.0)) {
-      out.p_W = m.X_WM * q.best_point;
-      out.n_W = m.X_WM.linear() * contactNormal(p_M - q.best_point, q.best_distance, m.mesh->faceNormal(q.best_triangle));
-      out.distance = q.best_distance;
-      return out;
-    }
-    if (r > 1e4) return out;
+    const PointQuery q = closestInBox(m, p_M, r);
+    if (q.best_triangle >= 0 && (q.best_distance <= r || r > 4.0 * extent.norm() + 10.0)) return surfaceAnswer(m, p_M, q);
+    if (r > 1e4) return {};
   }
 }
 
 CollisionWorld::SurfaceQuery CollisionWorld::closestObjectPointWithin(const Eigen::Vector3d& p_W, double max_distance) const {
   const ConcaveMesh& m = *impl_->object;
   const Eigen::Vector3d p_M = m.X_WM.inverse() * p_W;
-  SurfaceQuery out;
-  PointQuery q(p_M);
-  const btVector3 c(p_M.x(), p_M.y(), p_M.z()), pad(max_distance, max_distance, max_distance);
   // Every triangle within max_distance of p has its bounding box within the search box.
-  m.bvh->processAllTriangles(&q, c - pad, c + pad);
-  if (q.best_triangle < 0 || q.best_distance > max_distance) return out;
-  out.p_W = m.X_WM * q.best_point;
-  out.n_W = m.X_WM.linear() * contactNormal(p_M - q.best_point, q.best_distance, m.mesh->faceNormal(q.best_triangle));
-  out.distance = q.best_distance;
-  return out;
+  const PointQuery q = closestInBox(m, p_M, max_distance);
+  if (q.best_triangle < 0 || q.best_distance > max_distance) return {};
+  return surfaceAnswer(m, p_M, q);
 }
 
 bool CollisionWorld::linkHitsEnvironment(int link) {

@@ -26,7 +26,8 @@ LiftMotion commandLift(const RobotModel& model, const Eigen::Isometry3d& X_WR, c
   if (!usable) throw std::invalid_argument("commandLift: lift options must be finite, height >= 0, speed, acceleration and time step > 0");
   LiftMotion out;
   CartesianController ctl(model, X_WR, group, frames, liftVelocityLimits(model, group), q_full);
-  const std::vector<Eigen::Isometry3d> X_start = ctl.framePoses();
+  out.start_poses = ctl.framePoses();
+  const std::vector<Eigen::Isometry3d>& X_start = out.start_poses;
   // The lift height as a one-dimensional rest-to-rest path.
   const TimedPath profile = retimePath({Eigen::VectorXd::Zero(1), Eigen::VectorXd::Constant(1, o.height)},
                                        Eigen::VectorXd::Constant(1, o.speed), Eigen::VectorXd::Constant(1, o.acceleration));

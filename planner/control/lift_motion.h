@@ -13,6 +13,7 @@
 // as a real one would).
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <vector>
 
 #include "robot/kinematics.h"
@@ -33,6 +34,7 @@ struct LiftMotion {
   /// Per step: the commanded full configuration after it and the group's joint velocity
   /// (group order).
   std::vector<Eigen::VectorXd> q, qd;
+  std::vector<Eigen::Isometry3d> start_poses;  ///< the frames at the lift start, in `frames` order
   long profile_steps = 0;          ///< steps of the profile; the rest are the finish
   double profile_duration = 0.0;   ///< s
   double commanded_rise = 0.0;     ///< m, the least rise of the commanded GCPs at the end

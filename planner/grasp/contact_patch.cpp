@@ -35,19 +35,21 @@ std::vector<GraspContactPoint> contactPatch(const CollisionWorld& world, int lin
   // Candidates: the tangent samples within the distance, as object points with their face's
   // normal; and the closest sample of all, for a link that touches with an edge (file comment).
   const double min_cos = std::cos(o.max_tangent_angle);
+  const double flat_cos = std::cos(o.flat_angle);
   std::vector<GraspContactPoint> candidates;
-  std::vector<Eigen::Vector3d> surface_n;  ///< the object's normal at each candidate
+  bool flat = false;  // a candidate sees the surface within flat_angle of its face
   GraspContactPoint closest;
   closest.distance = std::numeric_limits<double>::infinity();
   for (const PlacedShape& ps : m.links[link].collision) {
     const Eigen::Isometry3d X_WS = X_WL * ps.pose;
     for (const SurfaceSample& s : surfaceGrid(ps.shape.toMesh(16), o.grid_divisions)) {
       const auto q = world.closestObjectPointWithin(X_WS * s.p, o.distance);
-      if (!(q.distance <= o.distance)) continue;
+      if (!(q.distance <= o.distance)) continue;  // none within the distance
       const Eigen::Vector3d face_n_W = -(X_WS.linear() * s.normal);
-      if (q.n_W.dot(face_n_W) >= min_cos) {
+      const double cos_face = q.n_W.dot(face_n_W);
+      if (cos_face >= min_cos) {
         candidates.push_back({link, q.p_W, face_n_W, q.distance});
-        surface_n.push_back(q.n_W);
+        flat = flat || cos_face >= flat_cos;
       }
       if (q.distance < closest.distance) closest = {link, q.p_W, q.n_W, q.distance};
     }
@@ -55,9 +57,6 @@ std::vector<GraspContactPoint> contactPatch(const CollisionWorld& world, int lin
   // A face with a sample that sees the surface within flat_angle lies flat on it and presses
   // along its own normal; else it touches with its edge, along the closest points' normal
   // (file comment).
-  const double flat_cos = std::cos(o.flat_angle);
-  bool flat = false;
-  for (std::size_t i = 0; i < candidates.size(); ++i) flat = flat || surface_n[i].dot(candidates[i].n_W) >= flat_cos;
   if (!flat)
     for (auto& c : candidates) c.n_W = closest.n_W;
   std::vector<GraspContactPoint> chosen;

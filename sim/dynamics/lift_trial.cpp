@@ -513,8 +513,7 @@ bool LiftTrial::lift() {
   lo.finish_time = opt_.lift_finish_time;
   lo.finish_tolerance = opt_.lift_finish_tolerance;
   const LiftMotion motion = commandLift(model_, scene_.X_WR, arm_group_, gcps, q_cmd_, lo);
-  const Eigen::VectorXd vmax_arm = liftVelocityLimits(model_, arm_group_);
-  X_start_ = CartesianController(model_, scene_.X_WR, arm_group_, gcps, vmax_arm, q_cmd_).framePoses();
+  X_start_ = motion.start_poses;
   z_obj_lift0_ = sim_->objectPose().translation().z();
   X_HO_lift_ = X_HO_now_;
   t_lift0_ = sim_->time();
@@ -531,7 +530,7 @@ bool LiftTrial::lift() {
     if (static_cast<long>(k) + 1 <= motion.profile_steps) t_profile_end = sim_->time();
   }
   // The controller where the lift left it, for the shake.
-  ctl_ = std::make_unique<CartesianController>(model_, scene_.X_WR, arm_group_, gcps, vmax_arm, q_cmd_);
+  ctl_ = std::make_unique<CartesianController>(model_, scene_.X_WR, arm_group_, gcps, liftVelocityLimits(model_, arm_group_), q_cmd_);
   v_.lift_overrun_s = sim_->time() - t_profile_end;
   qd_cmd_.setZero();
   commandArm();

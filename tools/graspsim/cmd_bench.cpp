@@ -21,6 +21,7 @@
 #include "bench_table2.h"
 #include "bimanual_cli.h"
 #include "approach_option.h"
+#include "lift_margin_option.h"
 #include "cli_util.h"
 #include "commands.h"
 #include "core/error.h"
@@ -171,8 +172,7 @@ void addBenchCommand(CLI::App& root, int& exit_code) {
   sub->add_option("--criterion", o->criterion, "Grasp acceptance: force-closure (the paper's) or lift (see plan --help)")
       ->check(CLI::IsMember({"force-closure", "lift"}))
       ->capture_default_str();
-  sub->add_option("--min-lift-margin", o->min_lift_margin, "With --criterion lift: the lift margin a grasp needs (1: it holds the lift's wrenches within the grip; more asks for headroom)")
-      ->capture_default_str();
+  addMinLiftMarginOption(*sub, o->min_lift_margin);
   sub->add_option("--grasp-probability", o->grasp_probability,
                   "Grasp-RRT: probability of a grasp attempt per iteration (the authors' 0.1)")->capture_default_str();
   addApproachOption(*sub, o->approach);

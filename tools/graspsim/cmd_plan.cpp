@@ -11,6 +11,7 @@
 #include <memory>
 
 #include "approach_option.h"
+#include "lift_margin_option.h"
 #include "cli_util.h"
 #include "baseline_cli.h"
 #include "bimanual_cli.h"
@@ -82,9 +83,7 @@ void addPlanCommand(CLI::App& root, int& exit_code) {
                   "lifted weight, grasp/lift_criterion.h)")
       ->check(CLI::IsMember({"force-closure", "lift"}))
       ->capture_default_str();
-  sub->add_option("--min-lift-margin", o->request.rrt.evaluation.lift.min_margin,
-                  "With --criterion lift: the lift margin a grasp needs (1: it holds the lift's wrenches within the grip; more asks for headroom)")
-      ->capture_default_str();
+  addMinLiftMarginOption(*sub, o->request.rrt.evaluation.lift.min_margin);
   sub->add_option("--anytime", o->request.rrt.anytime_s, "Keep searching for S seconds and return the best grasp (0: stop at the first)")
       ->capture_default_str();
   sub->add_option("--grasp-probability", o->request.rrt.grasp_probability, "Probability of a grasp attempt per iteration")

@@ -15,6 +15,7 @@
 #include "planners/plan_request.h"
 #include "commands.h"
 #include "approach_option.h"
+#include "lift_margin_option.h"
 #include "cli_util.h"
 #include "core/error.h"
 #include "core/text_file.h"
@@ -130,8 +131,7 @@ void addRunCommand(CLI::App& root, int& exit_code) {
   sub->add_option("--criterion", o->criterion, "Grasp acceptance: force-closure (the paper's) or lift (see plan --help)")
       ->check(CLI::IsMember({"force-closure", "lift"}))
       ->capture_default_str();
-  sub->add_option("--min-lift-margin", o->min_lift_margin, "With --criterion lift: the lift margin a grasp needs (1: it holds the lift's wrenches within the grip; more asks for headroom)")
-      ->capture_default_str();
+  addMinLiftMarginOption(*sub, o->min_lift_margin);
   sub->add_option("--out", o->out, "Output directory")->capture_default_str();
   addSqueezeOption(*sub, o->squeeze);
   addLoadCouplingOption(*sub, o->load_coupling);
