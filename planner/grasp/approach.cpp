@@ -36,11 +36,14 @@ namespace {
 
 /// dq = J⁺ e by the damped pseudo-inverse, V diag(s / (s² + λ²)) Uᵀ e, computed as the equal
 /// Jᵀ (J Jᵀ + λ² I)⁻¹ e: a 6x6 LDLT instead of an SVD of the 6 x n Jacobian (with λ = 1e-3 the
-/// system's condition number stays below ~1e6, far inside double precision).
-Eigen::VectorXd dampedSolve(const Eigen::MatrixXd& J, const Eigen::Matrix<double, 6, 1>& e, double damping) {
-  Eigen::Matrix<double, 6, 6> A = J * J.transpose();
+/// system's condition number stays below ~1e6, far inside double precision). With joint
+/// weights w (the step minimises Σ w_i dq_i², w_i ≥ 1): W⁻¹ Jᵀ (J W⁻¹ Jᵀ + λ² I)⁻¹ e.
+Eigen::VectorXd dampedSolve(const Eigen::MatrixXd& J, const Eigen::Matrix<double, 6, 1>& e, double damping,
+                            const Eigen::VectorXd& inverse_weights) {
+  const Eigen::MatrixXd JW = J * inverse_weights.asDiagonal();
+  Eigen::Matrix<double, 6, 6> A = JW * J.transpose();
   A.diagonal().array() += damping * damping;
-  return J.transpose() * A.ldlt().solve(e);
+  return JW.transpose() * A.ldlt().solve(e);
 }
 
 /// One step q -> q_next within [lower, upper]. Without clamping, false when q + J⁺e leaves the
@@ -48,12 +51,12 @@ Eigen::VectorXd dampedSolve(const Eigen::MatrixXd& J, const Eigen::Matrix<double
 /// removed, and the rest of the error is solved again by the other joints (at most n rounds,
 /// each locks at least one joint); false when the clamped step does not reduce the error.
 bool limitedStep(const Eigen::MatrixXd& J, const Eigen::Matrix<double, 6, 1>& e, const Eigen::VectorXd& q,
-                 const Eigen::VectorXd& lower, const Eigen::VectorXd& upper, const ApproachOptions& o,
-                 Eigen::VectorXd& q_next) {
+                 const Eigen::VectorXd& lower, const Eigen::VectorXd& upper, const Eigen::VectorXd& inverse_weights,
+                 const ApproachOptions& o, Eigen::VectorXd& q_next) {
   const auto outside = [&](const Eigen::VectorXd& x) {
     return (x.array() < lower.array()).any() || (x.array() > upper.array()).any();
   };
-  Eigen::VectorXd dq = dampedSolve(J, e, o.damping);
+  Eigen::VectorXd dq = dampedSolve(J, e, o.damping, inverse_weights);
   q_next = q + dq;
   if (!outside(q_next)) return true;
   if (!o.clamp_joint_limits) return false;
@@ -79,9 +82,21 @@ bool limitedStep(const Eigen::MatrixXd& J, const Eigen::Matrix<double, 6, 1>& e,
       return (e - J * (q_next - q)).norm() < e.norm() * (1.0 - 1e-3);
     }
     // The locked joints sit on their limits; the free ones solve the rest of the error.
-    dq = dq_locked + dampedSolve(J_free, e - J * dq_locked, o.damping);
+    dq = dq_locked + dampedSolve(J_free, e - J * dq_locked, o.damping, inverse_weights);
   }
   return false;
+}
+
+/// ApproachOptions::inertia_weighted: 1 / w_i with w_i the joint's inertia over the lightest
+/// joint's (so w_i ≥ 1 and the lightest joint's column is the plain rule's); all ones otherwise.
+Eigen::VectorXd inverseJointWeights(const RobotModel& model, const RobotState& state, const JointGroup& group,
+                                    const ApproachOptions& o) {
+  if (!o.inertia_weighted) return Eigen::VectorXd::Ones(group.size());
+  const Eigen::VectorXd m = jointInertiaDiagonal(model, state, group);
+  const double lightest = m.minCoeff();
+  // A joint moving nothing with mass (a massless model) weighs like the plain rule.
+  if (!(lightest > 0.0)) return Eigen::VectorXd::Ones(group.size());
+  return (lightest / m.array()).matrix();
 }
 
 }  // namespace
@@ -119,7 +134,7 @@ ApproachResult approachTarget(MotionValidator& validator, int gcp_frame, const E
     e << scale * dp, scale * dr;
     const Eigen::MatrixXd J = frameJacobian(model, state, group, gcp_frame);
     Eigen::VectorXd q_next;
-    if (!limitedStep(J, e, q, lower, upper, o, q_next)) {
+    if (!limitedStep(J, e, q, lower, upper, inverseJointWeights(model, state, group, o), o, q_next)) {
       out.status = ApproachStatus::JointLimit;
       return out;
     }

@@ -35,6 +35,13 @@ struct ApproachOptions {
   double reached_rotation = 2.0 * M_PI / 180.0;  ///< rad: target reached
   double max_error_growth = 0.02;             ///< m: stop if the position error grows this much over its best
   bool clamp_joint_limits = true;             ///< false: the authors' rule, any limit crossing ends the movement
+  /// false: the authors' rule, the least-squares step of smallest joint-space norm. true: of
+  /// smallest kinetic energy as far as each joint alone counts (the step's norm weighted by the
+  /// diagonal of the joint-space inertia matrix): the arm moves the hand, and a hip joint, which
+  /// carries the torso and the other arm with it, only does what the arm cannot. Behind an
+  /// obstacle the hip's share of the steps is what swings the other, idle arm into the robot's
+  /// own base (grasp_rrt.h, ApproachRule::kLearned).
+  bool inertia_weighted = false;
 };
 
 enum class ApproachStatus {

@@ -60,6 +60,32 @@ Eigen::Isometry3d framePose(const RobotModel& model, const RobotState& state, in
   return state.X_WL[f.link] * f.X_LF;
 }
 
+Eigen::VectorXd jointInertiaDiagonal(const RobotModel& model, const RobotState& state, const JointGroup& group) {
+  Eigen::VectorXd m = Eigen::VectorXd::Zero(group.size());
+  std::vector<int> moved;
+  for (int c = 0; c < group.size(); ++c) {
+    const Joint& j = model.joints[group.joints[c]];
+    const Eigen::Isometry3d X_WJ = state.X_WL[j.parent_link] * j.X_PJ;
+    const Eigen::Vector3d a_W = X_WJ.linear() * j.axis;
+    moved.clear();
+    model.appendSubtree(j.child_link, moved);
+    for (int l : moved) {
+      const Link& link = model.links[l];
+      if (!link.has_inertial) continue;
+      const double mass = link.inertial.mass;
+      if (j.type == JointType::Prismatic) {
+        m[c] += mass;
+        continue;
+      }
+      const Eigen::Matrix3d R_WI = state.X_WL[l].linear() * link.inertial.X_LI.linear();
+      const Eigen::Vector3d a_I = R_WI.transpose() * a_W;
+      const Eigen::Vector3d r = state.X_WL[l] * link.inertial.X_LI.translation() - X_WJ.translation();
+      m[c] += a_I.dot(link.inertial.inertia * a_I) + mass * a_W.cross(r).squaredNorm();
+    }
+  }
+  return m;
+}
+
 Eigen::Matrix<double, 6, Eigen::Dynamic> frameJacobian(const RobotModel& model, const RobotState& state,
                                                        const JointGroup& group, int frame) {
   Eigen::Matrix<double, 6, Eigen::Dynamic> J = Eigen::Matrix<double, 6, Eigen::Dynamic>::Zero(6, group.size());

@@ -55,6 +55,13 @@ Eigen::Isometry3d framePose(const RobotModel& model, const RobotState& state, in
 Eigen::Matrix<double, 6, Eigen::Dynamic> frameJacobian(const RobotModel& model, const RobotState& state,
                                                        const JointGroup& group, int frame);
 
+/// The diagonal of the joint-space inertia matrix for a group's joints at a state (after
+/// updateKinematics): per joint, the inertia about its axis of every link it moves (kg m^2;
+/// for a prismatic joint the mass it moves, kg). What moving that joint alone costs in kinetic
+/// energy per unit speed squared: a hip that carries the torso, the head and the other arm
+/// weighs thousands of times a wrist.
+Eigen::VectorXd jointInertiaDiagonal(const RobotModel& model, const RobotState& state, const JointGroup& group);
+
 /// Resolves a frame or link name (throws Error naming `where` if unknown).
 int requireFrame(const RobotModel& model, const std::string& name, const std::string& where);
 

@@ -203,6 +203,35 @@ TEST(Approach, JacobianStepsReachAFreeSpaceTarget) {
   EXPECT_GE(r.path.size(), 9u);
 }
 
+/// The inertia-weighted approach reaches the same free-space target as the plain rule, with the
+/// hip (which carries the torso and the other arm) moving well under half of what the plain rule
+/// moves it: the step of least kinetic energy favours the light joints. (Not nothing: the
+/// shoulder, which lifts the hand here, carries the whole arm, so the hip weighs only about ten
+/// times as much; measured 0.034 against 0.091 rad.)
+TEST(Approach, InertiaWeightedStepsReachTheTargetWithLittleHipMotion) {
+  const auto scene = loadScene(sourcePath("scenes/reference_can.yaml"));
+  CollisionWorld world(scene);
+  const HandSpec& hand = scene->robot->requireHand("left", "t");
+  const JointGroup& g = scene->groupForHand("left");  // hip pitch, roll, yaw + the left arm
+  ASSERT_EQ(scene->robot->model.joints[g.joints[0]].name, "Hip_Pitch");
+  MotionValidator v(world, g, scene->q_start, 0.005);
+  RobotState s;
+  s.q = scene->q_start;
+  updateKinematics(scene->robot->model, scene->X_WR, s);
+  Eigen::Isometry3d X_WT = framePose(scene->robot->model, s, hand.gcp_frame);
+  X_WT.translation() += Eigen::Vector3d(-0.04, 0.0, 0.08);
+  double hip_motion[2];
+  for (bool weighted : {false, true}) {
+    ApproachOptions o;
+    o.inertia_weighted = weighted;
+    const ApproachResult r = approachTarget(v, hand.gcp_frame, g.gather(scene->q_start), X_WT, o);
+    ASSERT_EQ(r.status, ApproachStatus::Reached) << toString(r.status) << (weighted ? " weighted" : " plain");
+    hip_motion[weighted] = (r.path.back().head<3>() - g.gather(scene->q_start).head<3>()).norm();
+  }
+  EXPECT_GT(hip_motion[0], 0.01);  // the plain rule uses the hip (rad)
+  EXPECT_LT(hip_motion[1], 0.5 * hip_motion[0]);
+}
+
 /// A joint at its limit whose motion the target asks for: the authors' rule ends the approach
 /// at once; with clamping the joint stays at its limit and the other six reach the target.
 TEST(Approach, ClampingAtAJointLimitStillReachesTheTarget) {

@@ -144,6 +144,43 @@ TEST(ArmarKinematics, JacobianMatchesFiniteDifferences) {
   }
 }
 
+/// Each diagonal entry of the joint-space inertia is twice the kinetic energy of the robot when
+/// that joint alone turns at unit speed: Σ over links of m |v_com|² + ωᵀ I ω, with the velocities
+/// from the geometric Jacobians of frames placed at every link's centre of mass (an independent
+/// path through frameJacobian).
+TEST(ArmarKinematics, JointInertiaDiagonalIsTwiceTheKineticEnergyOfEachJointAlone) {
+  RobotModel m = armar()->model;
+  std::vector<std::pair<int, int>> com_frames;  // link, frame
+  for (std::size_t l = 0; l < m.links.size(); ++l)
+    if (m.links[l].has_inertial)
+      com_frames.emplace_back(static_cast<int>(l), m.addFrame("com_" + m.links[l].name, static_cast<int>(l), m.links[l].inertial.X_LI, "t"));
+  const JointGroup& g = armar()->requireGroup("torso_right_arm", "t");
+  std::mt19937_64 rng(5);
+  for (int trial = 0; trial < 3; ++trial) {
+    RobotState s;
+    s.q = Eigen::VectorXd::Zero(m.nq());
+    for (int k = 0; k < g.size(); ++k) {
+      const Joint& j = m.joints[g.joints[k]];
+      s.q[g.q_indices[k]] = std::uniform_real_distribution<double>(j.lower, j.upper)(rng);
+    }
+    updateKinematics(m, Eigen::Isometry3d::Identity(), s);
+    const Eigen::VectorXd diagonal = jointInertiaDiagonal(m, s, g);
+    Eigen::VectorXd energy = Eigen::VectorXd::Zero(g.size());
+    for (const auto& [l, f] : com_frames) {
+      const Eigen::MatrixXd J = frameJacobian(m, s, g, f);
+      const Eigen::Matrix3d R = framePose(m, s, f).linear();
+      const Eigen::Matrix3d I_W = R * m.links[l].inertial.inertia * R.transpose();
+      for (int c = 0; c < g.size(); ++c) {
+        const Eigen::Vector3d v = J.block<3, 1>(0, c), w = J.block<3, 1>(3, c);
+        energy[c] += m.links[l].inertial.mass * v.squaredNorm() + w.dot(I_W * w);
+      }
+    }
+    for (int c = 0; c < g.size(); ++c) EXPECT_NEAR(diagonal[c], energy[c], 1e-12 * energy[c]) << m.joints[g.joints[c]].name;
+    // The hip carries the torso, the head and the other arm: it outweighs the wrist by far.
+    EXPECT_GT(diagonal[0], 100.0 * diagonal[g.size() - 1]);
+  }
+}
+
 TEST(Kinematics, PrismaticAndContinuousJointsOnAnInlineRobot) {
   const auto dir = test::scratchDir();
   const std::string urdf = test::writeFile(dir, "arm.urdf", R"(<robot name="arm">
@@ -172,6 +209,11 @@ TEST(Kinematics, PrismaticAndContinuousJointsOnAnInlineRobot) {
   EXPECT_LT(angular_norm, 1e-15);
   // A frame above a joint does not depend on it.
   EXPECT_LT(frameJacobian(m, s, g, m.findFrame("l1")).rightCols(2).norm(), 1e-15);
+  // A prismatic joint's inertia is the mass it carries (l2 and l3); the last joint's, the last
+  // link's inertia about the pitch axis through its origin (its centre of mass is there).
+  const Eigen::VectorXd diagonal = jointInertiaDiagonal(m, s, g);
+  EXPECT_NEAR(diagonal[1], 2.0, 1e-12);
+  EXPECT_NEAR(diagonal[2], 0.01, 1e-12);
 }
 
 }  // namespace
