@@ -467,11 +467,13 @@ CollisionWorld::CollisionWorld(std::shared_ptr<const Scene> scene, CollisionOpti
 
 CollisionWorld::~CollisionWorld() = default;
 
-void CollisionWorld::placeLink(int l) {
+void CollisionWorld::placeLink(int l) { placeLink(l, state_.X_WL[l]); }
+
+void CollisionWorld::placeLink(int l, const Eigen::Isometry3d& X_WL) {
   auto& lg = impl_->links[l];
   bool first = true;
   for (auto& p : lg.parts) {
-    p.place(state_.X_WL[l] * p.X_PS);
+    p.place(X_WL * p.X_PS);
     if (first) {
       lg.aabb_min = p.aabb_min;
       lg.aabb_max = p.aabb_max;
@@ -709,6 +711,24 @@ bool CollisionWorld::boxHitsEnvironment(const Eigen::Isometry3d& X_WB, const Eig
   for (const auto& o : impl_->obstacles)
     if (impl_->linkVsObstacle(box, o)) return true;
   return false;
+}
+
+CollisionKind CollisionWorld::linksTouchMoved(const std::vector<int>& links, const Eigen::Isometry3d& X_delta) {
+  CollisionKind kind = CollisionKind::None;
+  for (int l : links) {
+    auto& lg = impl_->links[l];
+    if (!lg.has_geometry()) continue;
+    placeLink(l, X_delta * state_.X_WL[l]);
+    for (const auto& o : impl_->obstacles)
+      if (impl_->linkVsObstacle(lg, o)) {
+        kind = CollisionKind::Environment;
+        break;
+      }
+    if (kind == CollisionKind::None && impl_->linkVsObject(lg)) kind = CollisionKind::Object;
+    placeLink(l);  // back where the configuration puts it
+    if (kind == CollisionKind::Environment) break;
+  }
+  return kind;
 }
 
 bool CollisionWorld::linkHitsObject(int link) {

@@ -125,6 +125,12 @@ class CollisionWorld {
   /// query that needs no robot, e.g. whether the straight way from a hand to the object is open.
   bool boxHitsEnvironment(const Eigen::Isometry3d& X_WB, const Eigen::Vector3d& half) const;
 
+  /// What `links`, moved rigidly by X_delta (world frame) from their poses at the current
+  /// configuration, touch: CollisionKind::Environment if any touches an environment body, else
+  /// Object if any touches the object, else None. E.g. a hand carried ahead of its arm along its
+  /// approach. A free-space query: the links go back to their poses afterwards.
+  CollisionKind linksTouchMoved(const std::vector<int>& links, const Eigen::Isometry3d& X_delta);
+
   /// Closest points between each of `links` and the object at the current configuration;
   /// returns the closest one (link -1 if none of them has geometry).
   LinkObjectProximity closestToObject(const std::vector<int>& links);
@@ -162,6 +168,7 @@ class CollisionWorld {
   std::unique_ptr<Impl> impl_;
   void updatePoses();
   void placeLink(int link);  ///< the link's parts and bounding box at state_.X_WL[link]
+  void placeLink(int link, const Eigen::Isometry3d& X_WL);  ///< the same at another pose
   /// Limits, then the listed link tests (nullptr: skip that kind), first collision wins.
   CollisionReport checkParts(const Eigen::VectorXd& q_full, const std::vector<int>* env_links,
                              const std::vector<int>* object_links, const std::vector<int>* ignore_object,

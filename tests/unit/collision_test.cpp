@@ -94,6 +94,42 @@ TEST(CollisionWorld, BoxHitsEnvironmentSeesTheBodiesButNotTheObject) {
   EXPECT_FALSE(world.boxHitsEnvironment(X, Eigen::Vector3d(0.05, 0.05, 0.05)));
 }
 
+/// linksTouchMoved answers what a world with those links floating by the same offset answers
+/// (an obstacle before the object), and leaves the links where the configuration puts them.
+TEST(CollisionWorld, LinksTouchMovedMatchesFloatingLinksAndRestoresThePoses) {
+  const auto scene = loadScene(sourcePath("scenes/kitchen_drawer_cup.yaml"));
+  const HandSpec& hand = scene->robot->requireHand("right", "t");
+  CollisionWorld world(scene), floating(scene);
+  world.setConfiguration(scene->q_start);
+  floating.setConfiguration(scene->q_start);
+  const Eigen::Vector3d gcp = framePose(scene->robot->model, world.state(), hand.gcp_frame).translation();
+  const Eigen::Vector3d cup = scene->object.X_WO * scene->object.com_O;
+  int seen[3] = {0, 0, 0};  // none, object, environment
+  // From the start past the cup's centre into the drawer's bottom, and 10 cm to either side.
+  for (double side : {-0.1, 0.0, 0.1})
+    for (double t = 0.0; t <= 1.6; t += 0.05) {
+      Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+      X.translation() = t * (cup - gcp) + Eigen::Vector3d(side, 0.0, 0.0) - Eigen::Vector3d(0, 0, t > 1.0 ? 0.1 * (t - 1.0) : 0.0);
+      const CollisionKind kind = world.linksTouchMoved(hand.links, X);
+      floating.setFloatingLinks(hand.links, X);
+      bool env = false, object = false;
+      for (int l : hand.links) {
+        env = env || floating.linkHitsEnvironment(l);
+        object = object || floating.linkHitsObject(l);
+      }
+      const CollisionKind expected = env ? CollisionKind::Environment : object ? CollisionKind::Object : CollisionKind::None;
+      EXPECT_EQ(kind, expected) << "t " << t << " side " << side;
+      ++seen[kind == CollisionKind::None ? 0 : kind == CollisionKind::Object ? 1 : 2];
+    }
+  EXPECT_GT(seen[0], 0);
+  EXPECT_GT(seen[1], 0);
+  EXPECT_GT(seen[2], 0);
+  // The links are back: the world answers as a fresh one at the start configuration.
+  CollisionWorld fresh(scene);
+  EXPECT_EQ(world.check(scene->q_start).describe(), fresh.check(scene->q_start).describe());
+  for (int l : hand.links) EXPECT_EQ(world.linkHitsObject(l), fresh.linkHitsObject(l));
+}
+
 /// One joint changed by setJointValue gives exactly the poses (and the answers) of a full
 /// setConfiguration, also with floating links, whose offset sits on top of the kinematics.
 TEST(CollisionWorld, SetJointValueMatchesAFullUpdate) {
