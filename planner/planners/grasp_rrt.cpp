@@ -45,6 +45,8 @@ struct GraspRrt::Impl {
         tree_(group_.size()),
         sphere_(scene_->object.X_WO * scene_->object.com_O, o.sphere_radius, o.sphere_subdivisions),
         evaluator_(*scene_, o.evaluation, sharedOwsCache()) {
+    approach_ = o.approach;
+    if (o.approach_rule == ApproachRule::kLearned) approach_.inertia_weighted = true;
     q0_ = validStart(world_, *scene_, hand_, preshape_);
     validator_ = std::make_unique<MotionValidator>(world_, group_, q0_, o.edge_resolution_m);
     solution_validator_ = std::make_unique<MotionValidator>(world_, group_, q0_, o.solution_resolution_m);
@@ -122,46 +124,91 @@ struct GraspRrt::Impl {
     return !world_.boxHitsEnvironment(X, Eigen::Vector3d(0.5 * length, o_.corridor_half_width, o_.corridor_half_width));
   }
 
-  /// The learned rule's target for a node: the closest surface point if its corridor is open,
-  /// else the nearest surface sample facing the node with an open corridor; none if all are blocked.
-  std::optional<Eigen::Vector3d> openTarget(const Eigen::Vector3d& p) {
-    const Eigen::Vector3d closest = world_.closestObjectPoint(p).p_W;
-    if (corridorOpen(p, closest)) return closest;
+  /// The grasp attempt's target pose for a node aimed at `target`: the paper's grasping pose,
+  /// turned about its approach axis by `roll`.
+  Eigen::Isometry3d targetPose(const TreeNode& n, const Eigen::Vector3d& target, double roll) const {
+    Eigen::Isometry3d X_WT = graspingPose(n.X_WG, hand_.approach_G, target);
+    if (roll != 0.0) {
+      const Eigen::Vector3d axis = (X_WT.linear() * hand_.approach_G).normalized();
+      X_WT.linear() = Eigen::AngleAxisd(roll, axis).toRotationMatrix() * X_WT.linear();
+    }
+    return X_WT;
+  }
+
+  /// GraspRrtOptions::hand_sweep_step: true if the hand alone, in its preshape and oriented as
+  /// at X_WT, can be carried along the straight way from the node's GCP to X_WT's until it
+  /// touches the object (where the approach stops) without touching an obstacle first.
+  bool handSweepOpen(const TreeNode& n, const Eigen::Isometry3d& X_WT) {
+    if (!(o_.hand_sweep_step > 0.0)) return true;
+    const Eigen::Vector3d p = n.X_WG.translation(), d = X_WT.translation() - p;
+    const Eigen::Isometry3d X_GW = framePose(world_.model(), world_.state(), hand_.gcp_frame).inverse();
+    const int steps = std::max(1, static_cast<int>(std::ceil(d.norm() / o_.hand_sweep_step)));
+    for (int k = 0; k <= steps; ++k) {
+      Eigen::Isometry3d X_WG = X_WT;
+      X_WG.translation() = p + d * (static_cast<double>(k) / steps);
+      switch (world_.linksTouchMoved(hand_.links, X_WG * X_GW)) {
+        case CollisionKind::Environment: return false;
+        case CollisionKind::Object: return true;
+        default: break;
+      }
+    }
+    return true;
+  }
+
+  /// The learned rule's target for a node: the closest surface point if the way to it is open
+  /// (corridorOpen, then handSweepOpen), else the nearest surface sample facing the node whose
+  /// way is open; none if all are blocked. The hand aimed at each target is turned about its
+  /// approach axis by a random angle within approach_roll: a tree node's roll is whatever the
+  /// RRT gave it, and behind an obstacle the few open ways need the fingers across the gap.
+  std::optional<Eigen::Isometry3d> openTarget(const TreeNode& n) {
+    const Eigen::Vector3d p = n.X_WG.translation();
+    std::uniform_real_distribution<double> roll(-o_.approach_roll, o_.approach_roll);
+    const auto open = [&](const Eigen::Vector3d& target) -> std::optional<Eigen::Isometry3d> {
+      if (!corridorOpen(p, target)) return std::nullopt;
+      const Eigen::Isometry3d X_WT = targetPose(n, target, o_.approach_roll > 0.0 ? roll(rng_) : 0.0);
+      if (!handSweepOpen(n, X_WT)) {
+        stats_.extra["approach_hand_sweep_blocked"] += 1;
+        return std::nullopt;
+      }
+      return X_WT;
+    };
+    if (auto X_WT = open(world_.closestObjectPoint(p).p_W)) return X_WT;
     std::vector<std::pair<double, int>> facing;
     for (int i = 0; i < static_cast<int>(surface_.size()); ++i)
       if (surface_[i].n.dot(p - surface_[i].p) > 0.0) facing.emplace_back((p - surface_[i].p).squaredNorm(), i);
     const std::size_t k = std::min<std::size_t>(facing.size(), static_cast<std::size_t>(std::max(o_.retarget_candidates, 0)));
     std::partial_sort(facing.begin(), facing.begin() + static_cast<std::ptrdiff_t>(k), facing.end());
     for (std::size_t i = 0; i < k; ++i)
-      if (corridorOpen(p, surface_[facing[i].second].p)) {
+      if (auto X_WT = open(surface_[facing[i].second].p)) {
         stats_.extra["approach_retargeted"] += 1;
-        return surface_[facing[i].second].p;
+        return X_WT;
       }
     return std::nullopt;
   }
 
-  /// The node and target of a grasp attempt by the options' rule; node -1 when there is none.
-  std::pair<int, Eigen::Vector3d> attemptNode() {
+  /// The node and target pose of a grasp attempt by the options' rule; node -1 when there is none.
+  std::pair<int, Eigen::Isometry3d> attemptNode() {
     if (o_.approach_rule == ApproachRule::kPaper) {
       const int node = sphere_.draw(rng_);
-      if (node < 0) return {-1, Eigen::Vector3d::Zero()};
-      return {node, world_.closestObjectPoint(tree_.node(node).X_WG.translation()).p_W};
+      if (node < 0) return {-1, Eigen::Isometry3d::Identity()};
+      const TreeNode& n = tree_.node(node);
+      return {node, targetPose(n, world_.closestObjectPoint(n.X_WG.translation()).p_W, 0.0)};
     }
     for (int k = 0; k < std::max(o_.approach_draws, 1); ++k) {
       const int node = sphere_.drawLearned(rng_, o_.approach_floor);
       if (node < 0) break;
-      if (auto target = openTarget(tree_.node(node).X_WG.translation())) return {node, *target};
+      if (auto X_WT = openTarget(tree_.node(node))) return {node, *X_WT};
       sphere_.record(sphere_.faceOfNode(node), 0.0, false, true);
       stats_.extra["approach_blocked_at_start"] += 1;
     }
-    return {-1, Eigen::Vector3d::Zero()};
+    return {-1, Eigen::Isometry3d::Identity()};
   }
 
   /// One grasp attempt: node from the ApproachSphere, target pose, approach, close, score.
   /// True if the grasp is accepted.
   bool graspAttempt() {
     const auto t_start = Clock::now();
-    const auto [node, target] = attemptNode();
+    const auto [node, X_WT] = attemptNode();
     if (node < 0) {
       // Nothing near the object yet (or nothing with an open way to it): grow the tree instead.
       extendRandomly();
@@ -170,16 +217,7 @@ struct GraspRrt::Impl {
     }
     ++stats_.approach_trajectories;
     const TreeNode& n = tree_.node(node);
-    Eigen::Isometry3d X_WT = graspingPose(n.X_WG, hand_.approach_G, target);
-    if (o_.approach_rule == ApproachRule::kLearned && o_.approach_roll > 0.0) {
-      // The hand turned about its approach axis by a random angle: a tree node's roll is
-      // whatever the RRT gave it, and behind an obstacle the few open directions need the
-      // fingers across the object, not along it (GraspRrtOptions::approach_roll).
-      const double roll = std::uniform_real_distribution<double>(-o_.approach_roll, o_.approach_roll)(rng_);
-      const Eigen::Vector3d axis = (X_WT.linear() * hand_.approach_G).normalized();
-      X_WT.linear() = Eigen::AngleAxisd(roll, axis).toRotationMatrix() * X_WT.linear();
-    }
-    const ApproachResult approach = approachTarget(*validator_, hand_.gcp_frame, n.q, X_WT, o_.approach);
+    const ApproachResult approach = approachTarget(*validator_, hand_.gcp_frame, n.q, X_WT, approach_);
     stats_.extra[std::string("approach_") + toString(approach.status)] += 1;
     // The approach configurations join the tree (and the ApproachSphere).
     int last = node;
@@ -347,6 +385,7 @@ struct GraspRrt::Impl {
   Tree tree_;
   ApproachSphere sphere_;
   GraspEvaluator evaluator_;
+  ApproachOptions approach_;  ///< the options' approach, inertia-weighted under the learned rule
   std::unique_ptr<MotionValidator> validator_, solution_validator_;
   Eigen::VectorXd q0_, lower_, upper_;
   Clock::time_point t0_ = Clock::now();
@@ -417,6 +456,7 @@ void GraspRrtOptions::validate() const {
   requireInRange("corridor_standoff", corridor_standoff, 0.0, 0.5);
   if (surface_samples < 0 || surface_samples > 100000) throw Error("surface_samples", "must lie in [0, 100000]");
   if (retarget_candidates < 0) throw Error("retarget_candidates", "must be >= 0");
+  requireInRange("hand_sweep_step", hand_sweep_step, 0.0, 0.5);
 }
 
 Plan planGraspRrt(std::shared_ptr<const Scene> scene, const GraspRrtOptions& options, std::uint64_t seed) {

@@ -37,27 +37,37 @@
 
 namespace graspsim {
 
-/// How a grasp attempt picks its tree node, its target on the object and the hand's roll.
+/// How a grasp attempt picks its tree node, its target on the object, the hand's roll and the
+/// approach's joint motion.
 enum class ApproachRule {
-  /// The paper's (Alg. 2-3), the default: a node from the least used of a few random
-  /// ApproachSphere faces, aimed at the object surface point closest to its GCP, the hand
-  /// keeping the node's roll about its approach axis.
+  /// The paper's (Alg. 2-3), kept for reproducing its tables (`--approach paper`): a node from
+  /// the least used of a few random ApproachSphere faces, aimed at the object surface point
+  /// closest to its GCP, the hand keeping the node's roll about its approach axis, the approach
+  /// by the plain damped pseudo-inverse.
   kPaper,
-  /// For clutter (`--approach learned`). Three changes, each measured on its own:
+  /// The default (`--approach learned`). Four changes:
   ///  - the face is drawn by what earlier attempts from it came to (ApproachSphere::drawLearned:
   ///    Thompson sampling with a floor of paper draws; a candidate grasp rewards its face fully,
   ///    enough contacts without one a quarter);
   ///  - the target must be reachable in a straight line: the closest surface point if the
-  ///    corridor from the GCP to it is free of obstacles, else the nearest surface sample facing
-  ///    the GCP whose corridor is free; a node with no open target is set aside without an
-  ///    approach (its face learns that it was blocked) and another is drawn;
-  ///  - the hand turns about its approach axis by a uniform random angle within approach_roll.
-  /// compare_obstacle, seeds 1-20, 30 s, mean / median / p90: paper 3.28 / 2.12 / 8.9 s; the
-  /// roll alone 1.84 / 1.52 / 3.5 s; faces and targets alone 4.32 / 0.87 / 9.3 s; all three
-  /// 0.92 / 0.74 / 1.82 s. Not the default, because its grasps hold less often under the same
-  /// lift criterion (seeds 1-10, planned and held: compare_free 9 -> 7, kitchen_drawer_cup
-  /// 10 -> 9, reference_can 10 -> 9; sideboard_wok seeds 1-20: 17 -> 10): the rolled hands
-  /// reach grasps the criterion scores better than the simulator holds them.
+  ///    corridor from the GCP to it is free of obstacles and the hand alone, carried along it,
+  ///    touches the object before any obstacle (hand_sweep_step), else the nearest surface
+  ///    sample facing the GCP whose way is open; a node with no open target is set aside
+  ///    without an approach (its face learns that it was blocked) and another is drawn;
+  ///  - the hand aimed at a target turns about its approach axis by a uniform random angle
+  ///    within approach_roll;
+  ///  - the approach's steps are inertia-weighted (ApproachOptions::inertia_weighted): the arm
+  ///    moves the hand, the hip only what the arm cannot.
+  /// Measured on compare_obstacle (seeds 1-20, 30 s, mean total): the corridor, faces and roll
+  /// (±π) 604 ms; with the inertia weighting 364 ms (the hip's share of the steps had swung the
+  /// idle left arm into the platform in half of the failed approaches); with the hand sweep
+  /// 196 ms (the palm and fingers hitting the board were most of the rest). The roll's range
+  /// over 50 seeds: ±π 227 ms here but 0.29 s median on the wok with single-hand force closure
+  /// (whose handles want the tree's roll), ±0.8 rad 300 ms and 0.11 s (paper: 0.17 s); no roll
+  /// 541 ms. Under the lift criterion (50 seeds, planned and held, paper -> learned): reference_can
+  /// 48 -> 49, compare_free 46 -> 40, kitchen_drawer_cup 48 -> 48, panda_table_mug 47 -> 50,
+  /// sideboard_wok 41 -> 33, sideboard_bowl_ketchup 32 -> 43. Without the roll compare_free holds
+  /// 47 and the wok 36: the rolled hands reach grasps that pass the criterion and drop.
   kLearned,
 };
 const char* toString(ApproachRule rule);  ///< "paper", "learned"
@@ -85,14 +95,18 @@ struct GraspRrtOptions {
   double sphere_radius = 0.6;        ///< m: nodes whose GCP lies within this of the object join the ApproachSphere
   int sphere_subdivisions = 2;       ///< 20 * 4^2 = 320 faces
   bool record_search = false;        ///< keep tree and approach edges in the plan (for pictures)
-  ApproachRule approach_rule = ApproachRule::kPaper;
+  ApproachRule approach_rule = ApproachRule::kLearned;
   double approach_floor = 0.1;       ///< learned: the share of draws made by the paper's rule, in [0, 1]
-  double approach_roll = M_PI;       ///< learned: rad, the hand's roll about its approach axis is drawn from [-r, r]
+  double approach_roll = 0.8;        ///< learned: rad, the hand aimed at a target turns about its approach axis by a random angle in [-r, r]
   int approach_draws = 8;            ///< learned: nodes tried for an open target before the attempt becomes an RRT step
   double corridor_half_width = 0.01; ///< m: the straight way from the GCP to a target is this box, free of obstacles
   double corridor_standoff = 0.02;   ///< m: the corridor ends this short of the target (the object's support is near it)
   int surface_samples = 256;         ///< learned: candidate targets, area-uniform on the object (fixed seed)
   int retarget_candidates = 6;       ///< learned: surface samples tried, nearest first, when the closest point is blocked
+  /// learned: m, the hand alone (in its preshape, oriented as at the target) is carried along
+  /// the straight way to each target at this spacing; a target whose hand touches an obstacle
+  /// before it touches the object is blocked (0: only the corridor is tested)
+  double hand_sweep_step = 0.02;
   ApproachOptions approach;
   HandClosingOptions closing;
   GraspEvaluationOptions evaluation;

@@ -1,7 +1,7 @@
 #pragma once
-// --approach paper|learned on the commands that run Grasp-RRT (plan, run, bench): the paper's
-// grasp attempts for reproducing its tables, or the learned ApproachSphere with open targets
-// (planners/grasp_rrt.h, ApproachRule).
+// --approach learned|paper on the commands that run Grasp-RRT (plan, run, bench): the learned
+// ApproachSphere with open targets (the default), or the paper's grasp attempts for reproducing
+// its tables (planners/grasp_rrt.h, ApproachRule).
 
 #include <CLI/CLI.hpp>
 #include <map>
@@ -15,9 +15,9 @@ inline void addApproachOption(CLI::App& sub, ApproachRule& rule) {
   static const std::map<std::string, ApproachRule> names = {{"paper", ApproachRule::kPaper},
                                                             {"learned", ApproachRule::kLearned}};
   sub.add_option("--approach", rule,
-                 "Grasp attempts: paper (the authors' Alg. 2-3, the default) or learned (for clutter: ApproachSphere "
-                 "faces drawn by what their attempts came to, targets with a straight way free of obstacles, the "
-                 "hand's roll drawn; planners/grasp_rrt.h)")
+                 "Grasp attempts: learned (ApproachSphere faces drawn by what their attempts came to, targets the "
+                 "hand reaches in a straight line without touching an obstacle, its roll drawn, inertia-weighted "
+                 "approach steps; planners/grasp_rrt.h) or paper (the authors' Alg. 2-3, for their tables)")
       ->transform(CLI::CheckedTransformer(names))
       ->default_str(toString(rule));
 }

@@ -15,7 +15,7 @@ struct Table2Options {
   std::string ompl_log;   ///< OMPL benchmark log (ompl_benchmark_statistics.py, Planner Arena)
   long reachability_samples = 1000000;
   double grasp_probability = 0.1;  ///< Grasp-RRT's p_grasp (the baselines have none)
-  ApproachRule approach = ApproachRule::kPaper;  ///< Grasp-RRT's grasp attempts
+  ApproachRule approach = GraspRrtOptions{}.approach_rule;  ///< Grasp-RRT's grasp attempts
   std::string scenes_dir = "scenes";
   /// "full": compare_free / compare_obstacle; "paper": their *_paper_sets variants, which check
   /// only the authors' collision sets (the scene files say which pairs).

@@ -41,7 +41,7 @@ struct BenchOptions {
   double min_lift_margin = LiftCriterionOptions{}.min_margin;
   BimanualPlanArgs bimanual;
   std::string criterion = "force-closure";
-  ApproachRule approach = ApproachRule::kPaper;
+  ApproachRule approach = GraspRrtOptions{}.approach_rule;
 };
 
 std::string resolveScene(const std::string& s) {

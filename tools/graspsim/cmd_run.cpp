@@ -42,7 +42,7 @@ struct RunOptions {
   double load_coupling = LiftTestOptions{}.load_coupling;
   double min_lift_margin = LiftCriterionOptions{}.min_margin;
   bool full_hold = false;
-  ApproachRule approach = ApproachRule::kPaper;
+  ApproachRule approach = GraspRrtOptions{}.approach_rule;
 };
 
 /// The plan in one picture: the grasp with tree, approach movements, paths, friction cones and

@@ -47,14 +47,14 @@ def plan(scene, planner="grasp-rrt", seed=1, timeout=10.0, iterations=0, criteri
          min_quality=0.0, hand="", group="", preshape="", anytime=0.0, grasp_probability=0.1,
          edge_resolution=0.01, min_contacts=None, save_search=False, deterministic=False,
          single_hand_force_closure=False, min_contacts_per_hand=0, grasps="", reachability="",
-         grasp_count=50, ik_probability=0.1, approach="paper", min_lift_margin=1.0):
+         grasp_count=50, ik_probability=0.1, approach="learned", min_lift_margin=1.0):
     """Plans a reach-and-grasp motion, as ``graspsim plan`` does with the same options.
 
     planner: "grasp-rrt" (the bimanual Grasp-RRT for a scene whose task has two hands),
     "bimanual", "rrt" or "ik-rrt". timeout in s (0: none), iterations (0: unlimited): a plan
     stopped by the iteration budget depends only on the seed. criterion: "force-closure" or
     "lift"; min_lift_margin: the lift margin a lift-criterion grasp needs (``--min-lift-margin``).
-    approach: "paper" (the default, the authors' grasp attempts) or "learned" (for clutter), as ``--approach``.
+    approach: "learned" (the default) or "paper" (the authors' grasp attempts, for their tables), as ``--approach``.
     Returns a :class:`Plan` (status "success" or "timeout"; a timeout is not an error).
     """
     return _graspsim._plan(scene, planner, seed, timeout, iterations, criterion, min_quality, hand, group,
