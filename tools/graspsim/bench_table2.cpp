@@ -160,19 +160,19 @@ int runTable2Suite(const Table2Options& o) {
   std::cout << "reachability map (built once, not in the rows): group " << group.name << ", " << map->samples()
             << " samples, " << map->filledBins() << "/" << map->totalBins() << " bins, " << ms(map->buildTime())
             << "\n\n";
-  std::cout << "| | solved | Total | Grasp Planning | IK-Solving | Motion Planning | median total | quality |\n"
-               "|---|---|---|---|---|---|---|---|\n";
+  std::cout << "| | solved | Total | Grasp Planning | IK-Solving | Motion Planning | median total | 90th pct total | quality |\n"
+               "|---|---|---|---|---|---|---|---|---|\n";
   const std::map<std::string, std::string> label = {{"rrt", "RRT"}, {"ik-rrt", "IK-RRT"}, {"grasp-rrt", "Grasp-RRT"}};
   for (const auto& [name, count] : cases) {
     std::cout << "| " << (name == "compare_free" ? "No Obstacle" : "With Obstacle") << ", " << count
-              << " grasps | | | | | | | |\n";
+              << " grasps | | | | | | | | |\n";
     for (const auto& planner : planners) {
       const Row& row = rows[name][planner];
       const bool baseline = planner != "grasp-rrt";
       std::cout << "| " << label.at(planner) << " | " << row.solved << "/" << row.runs << " | " << ms(mean(row.total))
                 << " | " << (baseline ? ms(mean(row.grasp)) : "-") << " | "
                 << (planner == "rrt" ? ms(mean(row.ik)) : "-") << " | " << ms(mean(row.motion)) << " | "
-                << ms(median(row.total)) << " | " << std::setprecision(4) << std::fixed << mean(row.quality) << " |\n";
+                << ms(median(row.total)) << " | " << ms(quantile(row.total, 0.9)) << " | " << std::setprecision(4) << std::fixed << mean(row.quality) << " |\n";
     }
   }
   std::cout << '\n';

@@ -38,6 +38,9 @@ std::string verdictWithPlan(const std::string& verdict_json, const std::string& 
 
 /// The median of v (NaN when empty).
 double median(std::vector<double> v);
+/// The q-quantile of v, q in [0, 1], interpolated linearly between order statistics (NaN when
+/// empty): quantile(v, 0.5) is the median, quantile(v, 0.9) the 90th percentile.
+double quantile(std::vector<double> v, double q);
 
 /// True if the path names a URDF (by extension) rather than a scene.
 bool looksLikeUrdf(const std::string& path);
