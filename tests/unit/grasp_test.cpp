@@ -179,18 +179,31 @@ TEST(MotionValidator, LongEdgesKeepEveryStepWithinTheResolution) {
   }
 }
 
-TEST(Approach, JacobianStepsReachAFreeSpaceTarget) {
-  const auto scene = loadScene(sourcePath("scenes/reference_can.yaml"));
-  CollisionWorld world(scene);
+/// reference_can's left hand and its group (hip pitch, roll, yaw + the left arm) at the start,
+/// and a target 8 cm above and 4 cm outside its GCP: free space above the sideboard.
+struct LeftHandAboveTheSideboard {
+  std::shared_ptr<const Scene> scene = loadScene(sourcePath("scenes/reference_can.yaml"));
+  CollisionWorld world{scene};
   const HandSpec& hand = scene->robot->requireHand("left", "t");
   const JointGroup& g = scene->groupForHand("left");
-  MotionValidator v(world, g, scene->q_start, 0.005);
-  RobotState s;
-  s.q = scene->q_start;
-  updateKinematics(scene->robot->model, scene->X_WR, s);
-  // 8 cm up and 4 cm out, turned 15 degrees about world z: free space above the sideboard.
-  Eigen::Isometry3d X_WT = framePose(scene->robot->model, s, hand.gcp_frame);
-  X_WT.translation() += Eigen::Vector3d(-0.04, 0.0, 0.08);
+  MotionValidator v{world, g, scene->q_start, 0.005};
+  Eigen::Isometry3d X_WT = target();
+
+  Eigen::Isometry3d target() const {
+    RobotState s;
+    s.q = scene->q_start;
+    updateKinematics(scene->robot->model, scene->X_WR, s);
+    Eigen::Isometry3d X = framePose(scene->robot->model, s, hand.gcp_frame);
+    X.translation() += Eigen::Vector3d(-0.04, 0.0, 0.08);
+    return X;
+  }
+};
+
+TEST(Approach, JacobianStepsReachAFreeSpaceTarget) {
+  LeftHandAboveTheSideboard t;
+  const auto& [scene, world, hand, g, v, X_WT_up] = std::tie(t.scene, t.world, t.hand, t.g, t.v, t.X_WT);
+  // Turned 15 degrees about world z as well.
+  Eigen::Isometry3d X_WT = X_WT_up;
   X_WT.linear() = Eigen::AngleAxisd(15 * M_PI / 180, Eigen::Vector3d::UnitZ()) * X_WT.linear();
   const ApproachResult r = approachTarget(v, hand.gcp_frame, g.gather(scene->q_start), X_WT);
   ASSERT_EQ(r.status, ApproachStatus::Reached) << toString(r.status);
@@ -209,17 +222,9 @@ TEST(Approach, JacobianStepsReachAFreeSpaceTarget) {
 /// shoulder, which lifts the hand here, carries the whole arm, so the hip weighs only about ten
 /// times as much; measured 0.034 against 0.091 rad.)
 TEST(Approach, InertiaWeightedStepsReachTheTargetWithLittleHipMotion) {
-  const auto scene = loadScene(sourcePath("scenes/reference_can.yaml"));
-  CollisionWorld world(scene);
-  const HandSpec& hand = scene->robot->requireHand("left", "t");
-  const JointGroup& g = scene->groupForHand("left");  // hip pitch, roll, yaw + the left arm
+  LeftHandAboveTheSideboard t;
+  const auto& [scene, world, hand, g, v, X_WT] = std::tie(t.scene, t.world, t.hand, t.g, t.v, t.X_WT);
   ASSERT_EQ(scene->robot->model.joints[g.joints[0]].name, "Hip_Pitch");
-  MotionValidator v(world, g, scene->q_start, 0.005);
-  RobotState s;
-  s.q = scene->q_start;
-  updateKinematics(scene->robot->model, scene->X_WR, s);
-  Eigen::Isometry3d X_WT = framePose(scene->robot->model, s, hand.gcp_frame);
-  X_WT.translation() += Eigen::Vector3d(-0.04, 0.0, 0.08);
   double hip_motion[2];
   for (bool weighted : {false, true}) {
     ApproachOptions o;
