@@ -67,7 +67,14 @@ enum class ApproachRule {
   /// 541 ms. Under the lift criterion (50 seeds, planned and held, paper -> learned): reference_can
   /// 48 -> 49, compare_free 46 -> 40, kitchen_drawer_cup 48 -> 48, panda_table_mug 47 -> 50,
   /// sideboard_wok 41 -> 33, sideboard_bowl_ketchup 32 -> 43. Without the roll compare_free holds
-  /// 47 and the wok 36: the rolled hands reach grasps that pass the criterion and drop.
+  /// 47 and the wok 36: the rolled hands reach grasps on the noisy bottle mesh that pass the
+  /// criterion and drop; without it the obstacle row takes 541 ms and the bowl 0.24 s.
+  /// With grasp_probability 0.5 instead of the authors' 0.1 the learned rule is faster on every
+  /// row (50 seeds, medians: bowl 0.093 -> 0.053 s, drawer 0.068 -> 0.036 s, its lift
+  /// criterion 0.226 -> 0.075 s, wok 0.051 -> 0.030 s; compare_obstacle mean 298 -> 260 ms), but
+  /// its grasps hold no better (lift criterion, planned and held: compare_free 35, wok 41, bowl
+  /// 42, the others as above) and the demo's seed 1 is pushed out of the hand while it closes;
+  /// the default stays 0.1.
   kLearned,
 };
 const char* toString(ApproachRule rule);  ///< "paper", "learned"

@@ -26,7 +26,8 @@ def test_python_runs_while_a_plan_is_computed(free):
 
     def work():
         span["start"] = time.monotonic()
-        span["plan"] = graspsim.plan(free, seed=3, iterations=4000, timeout=0.0)
+        # An anytime search: it runs its 0.2 s whatever the planner's speed.
+        span["plan"] = graspsim.plan(free, seed=3, anytime=0.2)
         span["end"] = time.monotonic()
 
     t = threading.Thread(target=work)
