@@ -75,10 +75,9 @@ struct GraspRrt::Impl {
 
   /// Adds a node and files it in the ApproachSphere by its GCP position.
   int addNode(const Eigen::VectorXd& q, int parent, bool approach_edge) {
-    RobotState s;
-    s.q = validator_->fullConfiguration(q);
-    updateKinematics(scene_->robot->model, scene_->X_WR, s);
-    const Eigen::Isometry3d X_WG = framePose(scene_->robot->model, s, hand_.gcp_frame);
+    // Only the GCP's chain: every node needs its GCP pose, none the rest of the robot's.
+    const Eigen::Isometry3d X_WG =
+        framePoseAt(scene_->robot->model, scene_->X_WR, validator_->fullConfiguration(q), hand_.gcp_frame);
     const int id = tree_.add(q, parent, X_WG);
     sphere_.file(id, X_WG.translation());
     if (o_.record_search && parent >= 0) {

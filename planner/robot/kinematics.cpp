@@ -60,6 +60,18 @@ Eigen::Isometry3d framePose(const RobotModel& model, const RobotState& state, in
   return state.X_WL[f.link] * f.X_LF;
 }
 
+Eigen::Isometry3d framePoseAt(const RobotModel& model, const Eigen::Isometry3d& X_WB, const Eigen::VectorXd& q, int frame) {
+  const Frame& f = model.frames[frame];
+  // The joints from the frame's link up to the root, then composed root first.
+  thread_local std::vector<int> chain;
+  chain.clear();
+  for (int l = f.link; l != 0; l = model.joints[model.links[l].parent_joint].parent_link)
+    chain.push_back(model.links[l].parent_joint);
+  Eigen::Isometry3d X = X_WB;
+  for (auto it = chain.rbegin(); it != chain.rend(); ++it) X = X * jointTransform(model.joints[*it], q);
+  return X * f.X_LF;
+}
+
 Eigen::VectorXd jointInertiaDiagonal(const RobotModel& model, const RobotState& state, const JointGroup& group) {
   Eigen::VectorXd m = Eigen::VectorXd::Zero(group.size());
   std::vector<int> moved;

@@ -50,6 +50,11 @@ void updateKinematics(const RobotModel& model, const Eigen::Isometry3d& X_WB, Ro
 /// World pose of a frame (a link or a named frame) after updateKinematics.
 Eigen::Isometry3d framePose(const RobotModel& model, const RobotState& state, int frame);
 
+/// World pose of a frame at configuration q (model.nq() values), computed along its chain of
+/// ancestors only: the same products in the same order as updateKinematics + framePose, so the
+/// same bits, at the cost of a few joints instead of the whole robot.
+Eigen::Isometry3d framePoseAt(const RobotModel& model, const Eigen::Isometry3d& X_WB, const Eigen::VectorXd& q, int frame);
+
 /// Geometric Jacobian (6 x group.size()) of a frame's origin, world frame, rows linear then
 /// angular: [v; w] = J * qdot_group. Joints that do not move the frame give zero columns.
 Eigen::Matrix<double, 6, Eigen::Dynamic> frameJacobian(const RobotModel& model, const RobotState& state,

@@ -126,6 +126,29 @@ void expectJacobianMatchesFiniteDifferences(const Robot& r, const JointGroup& g,
   }
 }
 
+/// framePoseAt walks only the frame's chain, yet gives the full update's pose bit for bit (the
+/// planner files tree nodes by it, and the same seed must give the same plan).
+TEST(ArmarKinematics, FramePoseAlongTheChainIsTheFullUpdatesBitForBit) {
+  const Robot& r = *armar();
+  std::mt19937_64 rng(3);
+  Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
+  X_WB.translation() = Eigen::Vector3d(0.3, -0.2, 0.05);
+  X_WB.linear() = Eigen::AngleAxisd(0.4, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  for (int trial = 0; trial < 5; ++trial) {
+    RobotState s;
+    s.q = Eigen::VectorXd::Zero(r.model.nq());
+    for (int i = 0; i < r.model.nq(); ++i) {
+      const Joint& j = r.model.joints[r.model.q_joints[i]];
+      s.q[i] = std::uniform_real_distribution<double>(std::max(j.lower, -3.0), std::min(j.upper, 3.0))(rng);
+    }
+    updateKinematics(r.model, X_WB, s);
+    for (const char* frame : {"GCP_R", "GCP_L", "Elbow_R", "Head_Tilt", "Platform"}) {
+      const int f = requireFrame(r.model, frame, "t");
+      EXPECT_TRUE(framePoseAt(r.model, X_WB, s.q, f).matrix() == framePose(r.model, s, f).matrix()) << frame;
+    }
+  }
+}
+
 TEST(ArmarKinematics, JacobianMatchesFiniteDifferences) {
   const Robot& r = *armar();
   std::mt19937_64 rng(11);
