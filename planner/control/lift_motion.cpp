@@ -9,12 +9,11 @@
 
 namespace graspsim {
 
+double commandVelocityLimit(const Joint& joint) { return joint.max_velocity > 0 ? joint.max_velocity : 1.0; }
+
 Eigen::VectorXd liftVelocityLimits(const RobotModel& model, const JointGroup& group) {
   Eigen::VectorXd vmax(group.size());
-  for (int c = 0; c < group.size(); ++c) {
-    const Joint& j = model.joints[group.joints[c]];
-    vmax[c] = j.max_velocity > 0 ? j.max_velocity : 1.0;
-  }
+  for (int c = 0; c < group.size(); ++c) vmax[c] = commandVelocityLimit(model.joints[group.joints[c]]);
   return vmax;
 }
 

@@ -40,8 +40,10 @@ struct LiftMotion {
   double commanded_rise = 0.0;     ///< m, the least rise of the commanded GCPs at the end
 };
 
-/// The joint velocity limits the lift commands within: each joint's URDF limit, 1 rad/s (or
-/// m/s) where the URDF gives none.
+/// The velocity a command may ask of a joint: its URDF limit, 1 rad/s (or m/s) where the URDF
+/// gives none. Every motion the lift test commands (approach, fingers, lift) keeps within it.
+double commandVelocityLimit(const Joint& joint);
+/// commandVelocityLimit of each of a group's joints, in group order.
 Eigen::VectorXd liftVelocityLimits(const RobotModel& model, const JointGroup& group);
 
 /// The commanded lift of `frames` (GCPs) by the joints of `group`, from q_full (the other joints

@@ -64,7 +64,8 @@ Eigen::Matrix<double, 6, Eigen::Dynamic> frameJacobian(const RobotModel& model, 
 /// updateKinematics): per joint, the inertia about its axis of every link it moves (kg m^2;
 /// for a prismatic joint the mass it moves, kg). What moving that joint alone costs in kinetic
 /// energy per unit speed squared: a hip that carries the torso, the head and the other arm
-/// weighs thousands of times a wrist.
+/// weighs over a hundred times a wrist (ARMAR-III at "arms ready": hip pitch 16 kg m^2, shoulder
+/// 1.2, wrist 0.11).
 Eigen::VectorXd jointInertiaDiagonal(const RobotModel& model, const RobotState& state, const JointGroup& group);
 
 /// Resolves a frame or link name (throws Error naming `where` if unknown).

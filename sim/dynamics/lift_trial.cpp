@@ -61,7 +61,7 @@ class LiftTrial {
 
  private:
   const Joint& jointOf(int q) const { return model_.joints[model_.q_joints[q]]; }
-  double vmaxOf(int q) const { return jointOf(q).max_velocity > 0 ? jointOf(q).max_velocity : 1.0; }
+  double vmaxOf(int q) const { return commandVelocityLimit(jointOf(q)); }
   double effortOf(int q) const { return jointOf(q).max_effort > 0 ? jointOf(q).max_effort : 100.0; }
   long steps(double duration) const { return static_cast<long>(std::ceil(duration / dt_ - 1e-9)); }
 
@@ -247,9 +247,8 @@ void LiftTrial::setUpArms(const std::string& where) {
     hands_.push_back(scene_.robot->findHand(arm.hand));
     groups_.push_back(makeJointGroup(model_, arm.group.empty() ? "plan" : arm.group, arm.joint_names, where));
     const JointGroup& g = groups_.back();
-    Eigen::VectorXd vmax(g.size()), amax = Eigen::VectorXd::Constant(g.size(), opt_.max_acceleration);
-    for (int c = 0; c < g.size(); ++c) vmax[c] = vmaxOf(g.q_indices[c]);
-    paths_.push_back(retimePath(arm.pruned_path, vmax, amax));
+    paths_.push_back(retimePath(arm.pruned_path, liftVelocityLimits(model_, g),
+                                Eigen::VectorXd::Constant(g.size(), opt_.max_acceleration)));
     g.scatter(arm.pruned_path.front(), q_cmd_);
     arm_set.insert(g.q_indices.begin(), g.q_indices.end());
   }

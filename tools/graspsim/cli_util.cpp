@@ -50,12 +50,7 @@ std::string verdictWithPlan(const std::string& verdict_json, const std::string& 
   return v.dump(1) + "\n";
 }
 
-double median(std::vector<double> v) {
-  if (v.empty()) return NAN;
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
+double median(std::vector<double> v) { return quantile(std::move(v), 0.5); }
 
 double quantile(std::vector<double> v, double q) {
   if (v.empty()) return NAN;
